@@ -1,0 +1,1 @@
+corniche_add_subdirs(sim dds render http core)

@@ -1,0 +1,2 @@
+# Tests mirror the source folders.
+corniche_add_subdirs(control server client web)

@@ -1,0 +1,1 @@
+corniche_add_subdirs(qp model stance preview wholebody)
