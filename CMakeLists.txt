@@ -16,7 +16,7 @@ option(CORNICHE_BUILD_TESTS "Build the test suite" ON)
 option(CORNICHE_BUILD_BENCH "Build the benchmarks" ON)
 option(CORNICHE_WITH_IPOPT "Use IPOPT as a reference solver in tests and benchmarks" ON)
 
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/scripts/cmake)
 include(CornicheHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
