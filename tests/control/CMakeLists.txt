@@ -1,1 +1,1 @@
-corniche_add_subdirs(qp model stance preview wholebody)
+corniche_add_subdirs(qp model scene stance preview wholebody)
