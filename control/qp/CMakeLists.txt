@@ -1,0 +1,14 @@
+# Dense convex QP solver: pure C++ and Eigen, no other dependency.
+add_library(corniche_qp
+  problem.cpp
+  kkt.cpp
+  solver.cpp
+  qps.cpp)
+corniche_target_defaults(corniche_qp)
+target_include_directories(corniche_qp PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(corniche_qp PUBLIC Eigen3::Eigen)
+
+add_executable(corniche-qp tools/corniche_qp.cpp)
+corniche_target_defaults(corniche-qp)
+target_link_libraries(corniche-qp PRIVATE corniche_qp)
+

@@ -1,0 +1,5 @@
+#include <cstdio>
+int main() {
+  std::puts("corniche-qp: not implemented yet");
+  return 0;
+}
