@@ -56,7 +56,7 @@ std::optional<Pose> ground_pose(const Scene& s, double x, double y, double yaw) 
   std::optional<Pose> best;
   for (const Terrain& t : s.terrain) {
     const auto p = top_surface_pose(t, x, y, yaw);
-    if (p && (!best || p->position.z() > best->position.z())) best = p;
+    if (p && (!best || p->position.z() > best->position.z() + 1e-9)) best = p;
   }
   return best;
 }

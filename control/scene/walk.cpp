@@ -75,7 +75,7 @@ void expand_walk(const YAML::Node& node, const std::string& file, const std::str
     if (surface == "auto") {
       for (const Terrain& t : scene.terrain) {
         const auto p = top_surface_pose(t, xy.x(), xy.y(), yaw);
-        if (p && (!pose || p->position.z() > pose->position.z())) {
+        if (p && (!pose || p->position.z() > pose->position.z() + 1e-9)) {
           pose = p;
           env = t.name;
         }
