@@ -1,0 +1,6 @@
+# The simulation loop, snapshots, the command queue with validation and replies, the journal,
+# clock modes, and the corniche-server executable.
+add_library(corniche_core STATIC snapshot.cpp command.cpp)
+corniche_target_defaults(corniche_core)
+target_include_directories(corniche_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(corniche_core PUBLIC corniche_scene Eigen3::Eigen Threads::Threads)
