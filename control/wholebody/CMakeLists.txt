@@ -1,0 +1,10 @@
+# The whole-body QP controller, its tasks and constraints, the posture generator, the
+# stance/pickup state machine and the top-level closed-loop controller. Never Bullet here.
+add_library(corniche_wholebody
+  controller.cpp
+  generators.cpp
+  wholebody_qp.cpp)
+corniche_target_defaults(corniche_wholebody)
+target_include_directories(corniche_wholebody PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(corniche_wholebody PUBLIC corniche_qp corniche_model corniche_scene
+  Eigen3::Eigen)

@@ -1,0 +1,73 @@
+// Every tuning constant of the whole-body controller with its default (Section V-A table).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace corniche::wholebody {
+
+/// Weights and gains of the whole-body QP tasks (cost = Σ weight · ‖task error‖²).
+struct TaskWeights {
+  double com_xy = 200.0;              ///< CoM position/velocity, x and y (paper: 200)
+  double com_z = 20.0;                ///< CoM position/velocity, z (paper: 20)
+  double momentum_xy = 1.0;           ///< angular momentum about x, y (paper: 1)
+  double lz_dot = 0.0;                ///< track the preview's L̇z (future-work option; 0 = off)
+  double posture = 2.0;               ///< posture (paper: 2)
+  double target_position = 20.0;      ///< contact target position (paper: 20)
+  double target_orientation = 150.0;  ///< contact target orientation (paper: 150)
+  double wrist_force = 1e-3;        ///< holding force on both wrists, per N² of normal force error
+  double object_com_penalty = 5.0;  ///< V-C: penalise the held object's acceleration (m/s²)⁻²
+  double force_regularisation = 1e-6;         ///< on generator coefficients λ (keeps H definite)
+  double torque_regularisation = 1e-7;        ///< on joint torques
+  double acceleration_regularisation = 1e-6;  ///< on q̈ (keeps H definite)
+};
+
+/// Feedback gains turning task errors into desired accelerations (ẍ* = ẍ_ref + Kd ė + Kp e).
+struct TaskGains {
+  double com_kp = 100.0, com_kd = 20.0;         ///< CoM tracking
+  double momentum_kd = 10.0;                    ///< angular momentum (L̇* = -kd L)
+  double posture_kp = 25.0, posture_kd = 10.0;  ///< posture
+  double target_kp = 400.0, target_kd = 40.0;   ///< contact targets / swing tracking
+  double contact_kd = 20.0;                     ///< drift damping on non-sliding contacts
+};
+
+/// Limits and velocity dampers (joint limits, collision avoidance).
+struct DamperSettings {
+  double joint_interval = 0.1;        ///< rad: the damper acts within this of a joint limit
+  double joint_safety = 0.01;         ///< rad: kept away from the limit
+  double joint_damping = 5.0;         ///< 1/s, damper gain ξ
+  double velocity_limit_scale = 1.0;  ///< fraction of the URDF velocity limit used
+  double collision_interval = 0.05;   ///< m: collision damper active distance
+  double collision_safety = 0.01;     ///< m
+  double collision_damping = 5.0;     ///< 1/s
+};
+
+/// Timing of the stance state machine.
+struct MachineSettings {
+  double contact_timeout = 1.0;    ///< s after the planned contact time before a move fails
+  double settle_time = 0.5;        ///< s held after the last stance before reporting completed
+  double unload_force = 20.0;      ///< N: a released contact counts as unloaded below this
+  double approach_speed = 0.05;    ///< m/s: downward approach after the swing until contact
+  double contact_force = 20.0;     ///< N: measured normal force above which a contact is made
+  double fall_height = 0.4;        ///< m: the base below this (over the ground) is a fall
+  double grasp_force = 30.0;       ///< N: normal force each hand presses on a held object
+  double pickup_reach_time = 1.5;  ///< s to reach the pre-grasp posture
+  double grasp_time = 0.5;         ///< s to close the hands
+  double lift_height = 0.1;        ///< m to lift the object above its support
+  int max_qp_failures = 50;        ///< consecutive QP failures before Status::Failed
+};
+
+/// How the controller runs in the loop.
+struct ControllerConfig {
+  double physics_dt = 1e-3;        ///< s, the simulator's step
+  int wbc_period_steps = 1;        ///< whole-body QP every N physics steps (1 = 1 kHz)
+  int preview_period_steps = 100;  ///< preview replan every N physics steps (10 Hz)
+  /// True: the QP is linearised at the internally integrated joint state (mc_rtc's open loop,
+  /// best with the position-PD loop); false: at the measured state.
+  bool internal_joint_state = true;
+  TaskWeights weights;
+  TaskGains gains;
+  DamperSettings dampers;
+  MachineSettings machine;
+};
+
+}  // namespace corniche::wholebody

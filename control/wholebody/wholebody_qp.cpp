@@ -1,0 +1,208 @@
+#include "control/wholebody/wholebody_qp.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace corniche::wholebody {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+// One Problem per contact configuration, allocated the first time that configuration is met.
+struct WholeBodyQp::Cache {
+  struct Entry {
+    qp::Dimensions dims;
+    std::unique_ptr<qp::Problem> problem;
+  };
+  std::vector<Entry> entries;
+  qp::Problem* get(const qp::Dimensions& d) {
+    for (auto& e : entries)
+      if (e.dims.n == d.n && e.dims.n_eq == d.n_eq && e.dims.n_ineq == d.n_ineq)
+        return e.problem.get();
+    entries.push_back({d, std::make_unique<qp::Problem>(d)});
+    return entries.back().problem.get();
+  }
+};
+
+namespace {
+
+qp::Dimensions max_dimensions(const WholeBodySizes& s) {
+  qp::Dimensions d;
+  d.n = s.nv + 6 + s.max_contacts * s.max_generators + (s.nv - 6);
+  d.n_eq = s.nv + 6 + 6 * s.max_contacts;
+  d.n_ineq = s.max_dampers;
+  return d;
+}
+
+}  // namespace
+
+WholeBodyQp::WholeBodyQp(const WholeBodySizes& sizes, const qp::Settings& settings)
+    : sizes_(sizes), solver_(max_dimensions(sizes), settings), cache_(std::make_unique<Cache>()) {
+  const int nv = sizes.nv;
+  in_.M = Eigen::MatrixXd::Zero(nv, nv);
+  in_.h = Eigen::VectorXd::Zero(nv);
+  in_.qdd_lo = Eigen::VectorXd::Constant(nv, -kInf);
+  in_.qdd_hi = Eigen::VectorXd::Constant(nv, kInf);
+  in_.tau_max = Eigen::VectorXd::Constant(nv - 6, kInf);
+  in_.contacts.resize(static_cast<std::size_t>(sizes.max_contacts));
+  for (auto& c : in_.contacts) {
+    c.J = Matrix6Xd::Zero(6, nv);
+    c.W = Matrix6Xd::Zero(6, sizes.max_generators);
+    c.Jdot_v.setZero();
+    c.twist.setZero();
+  }
+  in_.tasks.resize(static_cast<std::size_t>(sizes.max_tasks));
+  for (auto& t : in_.tasks) t.J = Matrix6Xd::Zero(6, nv + 6);
+  in_.posture_rhs = Eigen::VectorXd::Zero(nv);
+  in_.posture_weight = Eigen::VectorXd::Zero(nv);
+  in_.dampers.resize(static_cast<std::size_t>(sizes.max_dampers));
+  for (auto& d : in_.dampers) d.J = Eigen::RowVectorXd::Zero(nv);
+  x_ = Eigen::VectorXd::Zero(max_dimensions(sizes).n);
+}
+
+WholeBodyQp::~WholeBodyQp() = default;
+
+VariableLayout WholeBodyQp::make_layout() const {
+  VariableLayout L;
+  L.nv = sizes_.nv;
+  L.n_object = in_.has_object ? 6 : 0;
+  L.n_tau = sizes_.nv - 6;
+  L.n_contacts = std::min(in_.n_contacts, sizes_.max_contacts);
+  int off = L.n_accel();
+  for (int c = 0; c < L.n_contacts; ++c) {
+    const int ng = in_.contacts[static_cast<std::size_t>(c)].n_gen;
+    L.lambda_offset[static_cast<std::size_t>(c)] = off;
+    L.lambda_size[static_cast<std::size_t>(c)] = ng;
+    off += ng;
+  }
+  L.n_lambda = off - L.n_accel();
+  return L;
+}
+
+void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
+  const int nv = L.nv, na = L.n_tau, no = L.n_object, nacc = L.n_accel();
+  p.H.setZero();
+  p.g.setZero();
+  p.A_eq.setZero();
+  p.b_eq.setZero();
+
+  // Robot dynamics (eq. 19, first block row): M q̈ − Σ Jᵀ W λ − Sᵀ τ = −h.
+  p.A_eq.topLeftCorner(nv, nv) = in_.M;
+  p.A_eq.block(6, L.tau(), na, na).diagonal().setConstant(-1.0);
+  p.b_eq.head(nv) = -in_.h;
+  // Object dynamics (eq. 19, second block row): M_o q̈_o + Σ J_oᵀ W λ = −h_o (reaction forces).
+  if (no > 0) {
+    p.A_eq.block(nv, nv, 6, 6) = in_.M_object;
+    p.b_eq.segment(nv, 6) = -in_.h_object;
+  }
+  const double kd = in_.contact_damping;
+  for (int c = 0; c < L.n_contacts; ++c) {
+    const ContactInput& ci = in_.contacts[static_cast<std::size_t>(c)];
+    const int off = L.lambda_offset[static_cast<std::size_t>(c)];
+    const int ng = L.lambda_size[static_cast<std::size_t>(c)];
+    const auto W = ci.W.leftCols(ng);
+    p.A_eq.block(0, off, nv, ng).noalias() = -ci.J.transpose() * W;
+    // Non-sliding contact acceleration (eqs. 20–21), 6 rows per contact.
+    const int r = nacc + 6 * c;
+    p.A_eq.block(r, 0, 6, nv) = ci.J;
+    p.b_eq.segment(r, 6) = -ci.Jdot_v - kd * ci.twist;
+    if (ci.on_object && no > 0) {
+      p.A_eq.block(nv, off, 6, ng).noalias() = ci.J_object.transpose() * W;
+      p.A_eq.block(r, nv, 6, 6) = -ci.J_object;
+      p.b_eq.segment(r, 6) += ci.Jdot_v_object + kd * ci.twist_object;
+    }
+    // Force task on the contact's total normal force, and per-contact force weight.
+    const int base = L.lambda();
+    (void)base;
+    if (ci.normal_force_weight > 0.0) {
+      const auto nrow = W.row(2);
+      p.H.block(off, off, ng, ng).noalias() += ci.normal_force_weight * nrow.transpose() * nrow;
+      p.g.segment(off, ng).noalias() -=
+          ci.normal_force_weight * ci.normal_force_target * nrow.transpose();
+    }
+    if (ci.force_weight > 0.0) p.H.block(off, off, ng, ng).diagonal().array() += ci.force_weight;
+  }
+
+  // Acceleration tasks: Σ w (J ẍ − rhs)².
+  for (const TaskInput& t : in_.tasks) {
+    if (!t.active || t.rows <= 0) continue;
+    const auto J = t.J.topLeftCorner(t.rows, nacc);
+    const auto w = t.weight.head(t.rows).asDiagonal();
+    p.H.topLeftCorner(nacc, nacc).noalias() += J.transpose() * w * J;
+    p.g.head(nacc).noalias() -= J.transpose() * (w * t.rhs.head(t.rows));
+  }
+  // Posture (diagonal on q̈_r), object-acceleration penalty (V-C) and regularisation.
+  p.H.diagonal().head(nv) += in_.posture_weight + Eigen::VectorXd::Constant(nv, in_.qdd_reg);
+  p.g.head(nv) -= in_.posture_weight.cwiseProduct(in_.posture_rhs);
+  if (no > 0) p.H.diagonal().segment(nv, 6).array() += in_.object_acc_weight + in_.qdd_reg;
+  p.H.diagonal().segment(L.lambda(), L.n_lambda).array() += in_.lambda_reg;
+  p.H.diagonal().segment(L.tau(), na).array() += in_.tau_reg;
+
+  // Bounds: joint-limit dampers on q̈, free object, λ ≥ 0, torque limits.
+  p.lb.head(nv) = in_.qdd_lo;
+  p.ub.head(nv) = in_.qdd_hi;
+  if (no > 0) {
+    p.lb.segment(nv, 6).setConstant(-kInf);
+    p.ub.segment(nv, 6).setConstant(kInf);
+  }
+  p.lb.segment(L.lambda(), L.n_lambda).setZero();
+  p.ub.segment(L.lambda(), L.n_lambda).setConstant(kInf);
+  p.lb.segment(L.tau(), na) = -in_.tau_max;
+  p.ub.segment(L.tau(), na) = in_.tau_max;
+
+  // Collision velocity dampers as general rows (inactive rows left free).
+  p.A.setZero();
+  for (int k = 0; k < static_cast<int>(p.A.rows()); ++k) {
+    if (k < in_.n_dampers) {
+      p.A.row(k).head(nv) = in_.dampers[static_cast<std::size_t>(k)].J;
+      p.l(k) = in_.dampers[static_cast<std::size_t>(k)].lower;
+    } else {
+      p.l(k) = -kInf;
+    }
+    p.u(k) = kInf;
+  }
+}
+
+qp::Result WholeBodyQp::solve() {
+  const VariableLayout L = make_layout();
+  qp::Dimensions d;
+  d.n = L.n();
+  d.n_eq = L.nv + L.n_object + 6 * L.n_contacts;
+  d.n_ineq = sizes_.max_dampers;
+  qp::Problem* p = cache_->get(d);
+  const bool changed = p != problem_ || problem_layout_.n_object != L.n_object ||
+                       problem_layout_.n_contacts != L.n_contacts ||
+                       problem_layout_.lambda_size != L.lambda_size;
+  if (changed) solver_.reset_working_set();
+  problem_ = p;
+  problem_layout_ = L;
+  assemble(L, *p);
+  const qp::Result r = solver_.solve(*p);
+  if (r.status == qp::Status::Optimal) {
+    layout_ = L;
+    x_.head(L.n()) = solver_.x();
+  }
+  return r;
+}
+
+const qp::Problem& WholeBodyQp::problem() const {
+  return *problem_;
+}
+
+Vector6d WholeBodyQp::contact_wrench(int i) const {
+  const auto& L = layout_;
+  const auto off = L.lambda_offset[static_cast<std::size_t>(i)];
+  const auto ng = L.lambda_size[static_cast<std::size_t>(i)];
+  return in_.contacts[static_cast<std::size_t>(i)].W.leftCols(ng) * x_.segment(off, ng);
+}
+
+const char* WholeBodyQp::describe_equality(int r) const {
+  const auto& L = problem_layout_;
+  if (r < 6) return "floating-base dynamics (eq. 19)";
+  if (r < L.nv) return "joint dynamics (eq. 19)";
+  if (r < L.n_accel()) return "object dynamics (eq. 19)";
+  return "non-sliding contact (eqs. 20-21)";
+}
+
+}  // namespace corniche::wholebody

@@ -1,0 +1,142 @@
+// The whole-body QP of Sections III-A and IV-A, assembled from numerical inputs only (the
+// model-facing adapter fills WholeBodyInput, so this file knows no rigid-body algorithm).
+//
+//   variables  x = [q̈_r, q̈_o, λ, τ]                                           (eq. 18)
+//   equalities M_r q̈_r + h_r = Sᵀτ + Σ_c J_cᵀ W_c λ_c                          (eq. 19, robot)
+//              M_o q̈_o + h_o = − Σ_{c on object} J_{o,c}ᵀ W_c λ_c             (eq. 19, object)
+//              J_c q̈_r + J̇_c v = −k_d J_c v                 (non-sliding, environment contacts)
+//              J_c q̈_r + J̇_c v = J_{o,c} q̈_o + J̇_{o,c} v_o − k_d (relative twist)   (eqs. 20–21)
+//   bounds     λ ≥ 0,  |τ| ≤ τ_max,  q̈_lo ≤ q̈_joints ≤ q̈_hi (joint-limit velocity dampers)
+//   rows       collision velocity dampers  n_dᵀ (J q̈ + J̇ v) ≥ a_min
+//   cost       Σ_tasks ‖diag(√w) (J_t q̈ − a*_t)‖² + posture + force tasks + regularisation
+//
+// Generalized velocities follow the model's convention: the first 6 entries are the floating
+// base, the remaining nv − 6 are the actuated joints (S = [0 I]).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "control/qp/solver.hpp"
+#include "control/wholebody/layout.hpp"
+
+namespace corniche::wholebody {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// One active contact (robot surface on the environment or on the held object).
+struct ContactInput {
+  Matrix6Xd J;      ///< (6 x nv) Jacobian of the robot contact frame, LOCAL (twist in the frame)
+  Vector6d Jdot_v;  ///< (6) J̇ v of the contact frame, LOCAL
+  Vector6d twist;   ///< (6) J v, for drift damping
+  Matrix6Xd W;      ///< (6 x max generators) generators in the contact frame; first n_gen used
+  int n_gen = 0;    ///< generators in use (kConeEdges · vertices)
+  bool on_object = false;  ///< true: reciprocal contact with the held object (eqs. 20-21)
+  Matrix6d J_object =
+      Matrix6d::Zero();  ///< (6 x 6) object twist → object's twist at the contact frame, in it
+  Vector6d Jdot_v_object = Vector6d::Zero();  ///< (6) J̇_{o,c} v_o
+  Vector6d twist_object = Vector6d::Zero();   ///< (6) J_{o,c} v_o
+  double normal_force_target = 0.0;  ///< force task: desired Σ normal force (N); weight below
+  double normal_force_weight = 0.0;  ///< 0 disables the force task of this contact
+  double force_weight = 0.0;         ///< extra λ regularisation on this contact (e.g. release)
+};
+
+/// A weighted acceleration task J ẍ = a* on the accelerations [q̈_r, q̈_o] (up to 6 rows).
+struct TaskInput {
+  int rows = 0;  ///< 1..6
+  Matrix6Xd J;   ///< (rows x (nv + 6)) on [q̈_r, q̈_o]; object cols used if held
+  Vector6d rhs = Vector6d::Zero();     ///< (rows) desired J ẍ, i.e. a* − J̇ v
+  Vector6d weight = Vector6d::Zero();  ///< (rows) weights ≥ 0
+  bool active = false;
+};
+
+/// A velocity-damper row n_dᵀ J q̈ ≥ lower (collision avoidance on a pair distance).
+struct DamperRow {
+  Eigen::RowVectorXd J;  ///< (1 x nv) distance Jacobian ḋ = J v
+  double lower = 0.0;    ///< lower bound on d̈ minus J̇ v terms
+};
+
+/// Everything the QP needs in one cycle (filled by the adapter; sized once by WholeBodyQp).
+struct WholeBodyInput {
+  Eigen::MatrixXd M;                   ///< (nv x nv) robot mass matrix (CRBA)
+  Eigen::VectorXd h;                   ///< (nv) robot bias C(q, v) v + g(q) (RNEA with zero q̈)
+  Eigen::VectorXd qdd_lo, qdd_hi;      ///< (nv) acceleration bounds (±inf on the base)
+  Eigen::VectorXd tau_max;             ///< (nv − 6) torque limits (> 0)
+  std::vector<ContactInput> contacts;  ///< kMaxContacts entries; first n_contacts active
+  int n_contacts = 0;
+  bool has_object = false;
+  Matrix6d M_object = Matrix6d::Identity();  ///< (6 x 6) object inertia (world-aligned twist)
+  Vector6d h_object = Vector6d::Zero();      ///< (6) object bias (gravity, gyroscopic)
+  std::vector<TaskInput> tasks;              ///< max_tasks entries; inactive ones skipped
+  Eigen::VectorXd posture_rhs;               ///< (nv) desired q̈ of the posture task
+  Eigen::VectorXd posture_weight;            ///< (nv) weights (0 on rows without posture)
+  double object_acc_weight = 0.0;            ///< V-C penalty on q̈_o
+  std::vector<DamperRow> dampers;            ///< max_dampers entries; first n_dampers active
+  int n_dampers = 0;
+  double lambda_reg = 1e-6, tau_reg = 1e-7, qdd_reg = 1e-6;  ///< regularisation weights
+  double contact_damping = 20.0;  ///< 1/s: non-sliding rows ask for J q̈ + J̇ v = −k_d J v
+};
+
+/// Sizes the QP is built for.
+struct WholeBodySizes {
+  int nv = 0;
+  int max_contacts = 4;     ///< ≤ kMaxContacts
+  int max_generators = 32;  ///< per contact (kConeEdges · max vertices)
+  int max_tasks = 8;
+  int max_dampers = 16;
+};
+
+/// The whole-body QP: builds and solves the problem described in this file's header.
+class WholeBodyQp {
+ public:
+  /// Allocates everything for `sizes` (the only allocations, besides the first solve of each
+  /// new contact configuration, which sizes its Problem once).
+  explicit WholeBodyQp(const WholeBodySizes& sizes, const qp::Settings& settings = {});
+  ~WholeBodyQp();
+
+  /// The input to fill before solve().
+  WholeBodyInput& input() { return in_; }
+  const WholeBodyInput& input() const { return in_; }
+
+  /// Assembles and solves; on success the solution accessors below are updated, on failure
+  /// they keep the last successful solution. Never throws.
+  qp::Result solve();
+
+  /// Layout of the last successful solution (x(), qdd(), tau(), contact_wrench()).
+  const VariableLayout& layout() const { return layout_; }
+  /// The last assembled problem (for tests and failure reports).
+  const qp::Problem& problem() const;
+  /// Full solution x of the last successful solve (layout().n()).
+  const Eigen::VectorXd& x() const { return x_; }
+  /// (nv) robot accelerations of the last successful solve.
+  Eigen::Ref<const Eigen::VectorXd> qdd() const { return x_.segment(0, layout_.nv); }
+  /// (6) held-object acceleration (zero size when none).
+  Eigen::Ref<const Eigen::VectorXd> qdd_object() const {
+    return x_.segment(layout_.qdd_object(), layout_.n_object);
+  }
+  /// (nv − 6) joint torques.
+  Eigen::Ref<const Eigen::VectorXd> tau() const { return x_.segment(layout_.tau(), layout_.n_tau); }
+  /// Contact i's wrench on the robot, in its contact frame (W_i λ_i).
+  Vector6d contact_wrench(int i) const;
+  /// Describes equality row r of the last problem in words ("dynamics row 3", "contact 1 row 2").
+  const char* describe_equality(int r) const;
+
+ private:
+  VariableLayout make_layout() const;
+  void assemble(const VariableLayout& L, qp::Problem& p) const;
+
+  WholeBodySizes sizes_;
+  WholeBodyInput in_;
+  VariableLayout layout_;
+  qp::Solver solver_;
+  struct Cache;
+  std::unique_ptr<Cache> cache_;
+  qp::Problem* problem_ = nullptr;
+  VariableLayout problem_layout_;  // layout of *problem_
+  Eigen::VectorXd x_;              // (max n) last successful solution
+};
+
+}  // namespace corniche::wholebody
