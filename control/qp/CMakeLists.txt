@@ -3,6 +3,9 @@ add_library(corniche_qp
   problem.cpp
   kkt.cpp
   solver.cpp
+  detail/cholesky.cpp
+  detail/gram_ldl.cpp
+  detail/rows.cpp
   qps.cpp)
 corniche_target_defaults(corniche_qp)
 target_include_directories(corniche_qp PUBLIC ${PROJECT_SOURCE_DIR})

@@ -42,7 +42,8 @@ KktResiduals kkt_residuals(const Problem& p, const Eigen::Ref<const Eigen::Vecto
                            const Eigen::Ref<const Eigen::VectorXd>& y_eq,
                            const Eigen::Ref<const Eigen::VectorXd>& y_ineq,
                            const Eigen::Ref<const Eigen::VectorXd>& y_bounds) {
-  const Eigen::VectorXd hx = p.H.selfadjointView<Eigen::Lower>() * x;
+  Eigen::VectorXd hx(x.size());
+  symmetric_product(p.H, x, hx);
   const Eigen::VectorXd aeq_y = p.A_eq.transpose() * y_eq;
   const Eigen::VectorXd a_y = p.A.transpose() * y_ineq;
   const Eigen::VectorXd grad = hx + p.g + aeq_y + a_y + y_bounds;

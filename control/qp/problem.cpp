@@ -37,9 +37,30 @@ Dimensions Problem::dimensions() const {
   return {static_cast<int>(g.size()), static_cast<int>(b_eq.size()), static_cast<int>(l.size())};
 }
 
+void symmetric_product(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                       const Eigen::Ref<const Eigen::VectorXd>& x,
+                       Eigen::Ref<Eigen::VectorXd> out) {
+  // column sweep over the lower triangle (Eigen's selfadjoint and triangular product kernels
+  // trip GCC 12's -Wmaybe-uninitialized)
+  const Eigen::Index n = x.size();
+  out.setZero();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const Eigen::Index t = n - c - 1;
+    out[c] += H(c, c) * x[c] + H.col(c).tail(t).dot(x.tail(t));
+    out.tail(t) += x[c] * H.col(c).tail(t);
+  }
+}
+
 double objective(const Problem& p, const Eigen::Ref<const Eigen::VectorXd>& x) {
-  const Eigen::VectorXd hx = p.H.selfadjointView<Eigen::Lower>() * x;
-  return 0.5 * x.dot(hx) + p.g.dot(x);
+  // x'Hx from the lower triangle without a temporary: diagonal plus twice the strict part
+  const int n = static_cast<int>(x.size());
+  double quad = 0.0;
+  for (int c = 0; c < n; ++c) {
+    quad += 0.5 * p.H(c, c) * x[c] * x[c];
+    if (c + 1 < n)
+      quad += x[c] * p.H.col(c).segment(c + 1, n - c - 1).dot(x.segment(c + 1, n - c - 1));
+  }
+  return quad + p.g.dot(x);
 }
 
 }  // namespace corniche::qp

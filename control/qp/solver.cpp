@@ -1,36 +1,627 @@
-// Stub: replaced by the dual active-set implementation.
+// Dual active-set method on the least-distance form of the QP (Arnström, Bemporad, Axehill,
+// "A dual active-set solver for embedded quadratic programming using recursive LDLᵀ updates",
+// IEEE TAC 2022; the method DAQP implements).
+//
+// With H = LLᵀ and the unconstrained minimiser x_u = -H⁻¹g, the substitution v = Lᵀ(x - x_u)
+// turns the QP into   min ½‖v‖²  s.t.  m_kᵀ v ≤ d_k,   m_k = L⁻¹ σ a_kᵀ,  d_k = σ(b_k - a_k x_u)
+// (σ = +1 for an upper side or an equality, -1 for a lower side). Its dual is a non-negative
+// least-squares problem in μ on the Gram matrix M Mᵀ, solved over a working set W whose Gram
+// factor is updated row by row (detail/gram_ldl). μ stays dual feasible throughout; x follows
+// from x = x_u + L⁻ᵀ v, v = -M_Wᵀ μ. A semidefinite H is handled by proximal-point rounds on
+// H + εI (warm-started from the previous round's working set).
 #include "control/qp/solver.hpp"
 
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "control/qp/detail/cholesky.hpp"
+#include "control/qp/detail/gram_ldl.hpp"
+#include "control/qp/detail/rows.hpp"
+
 namespace corniche::qp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative pivot of H below which the factor is too ill-conditioned to use without ε.
+constexpr double kSingularPivot = 1e-10;
+
+struct Entry {
+  int row = 0;
+  signed char side = 1;  // +1 upper side or equality, -1 lower side
+  int slot = 0;          // column of M holding m = L⁻¹ σ aᵀ
+};
+
+bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& m, int* bad_row, int* bad_col) {
+  for (Eigen::Index c = 0; c < m.cols(); ++c)
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      if (!std::isfinite(m(r, c))) {
+        *bad_row = static_cast<int>(r);
+        *bad_col = static_cast<int>(c);
+        return false;
+      }
+  return true;
+}
+
+}  // namespace
 
 struct Solver::Workspace {
+  Workspace(const Dimensions& mx, const Settings& s)
+      : max(mx),
+        settings(s),
+        rows(mx),
+        L(Eigen::MatrixXd::Zero(mx.n, mx.n)),
+        M(Eigen::MatrixXd::Zero(mx.n, mx.n + 1)),
+        gram(mx.n + 1),
+        scratch(Eigen::VectorXd::Zero(mx.n + 1)) {
+    const int rows_max = mx.n + mx.n_ineq + mx.n_eq;
+    W.resize(mx.n + 1);
+    free_slots.reserve(mx.n + 1);
+    pos.assign(rows_max, -1);
+    bound_state.assign(mx.n, 0);
+    ineq_state.assign(mx.n_ineq, 0);
+    dropped.assign(rows_max, 0);
+    for (auto* v : {&dW, &mu, &mustar, &coef, &r}) *v = Eigen::VectorXd::Zero(mx.n + 1);
+    for (auto* v : {&g_eff, &xu, &x, &v, &xk, &hx, &dir}) *v = Eigen::VectorXd::Zero(mx.n);
+    x_out = Eigen::VectorXd::Zero(mx.n);
+    y_eq = Eigen::VectorXd::Zero(mx.n_eq);
+    y_ineq = Eigen::VectorXd::Zero(mx.n_ineq);
+    y_bounds = Eigen::VectorXd::Zero(mx.n);
+    msg[0] = '\0';
+  }
+
   Dimensions max, dims;
   Settings settings;
-  Eigen::VectorXd x, y_eq, y_ineq, y_bounds;
+  detail::RowTable rows;
+
+  // factor of H (+ εI in proximal mode), (n x n) lower
+  Eigen::MatrixXd L;
+  bool factor_valid = false;
+  bool structure_valid = false;
+  bool proximal = false;
+  double eps = 0.0;
+  double h_scale = 1.0;
+
+  // working set
+  Eigen::MatrixXd M;  // (n x n+1) one column per slot
+  std::vector<int> free_slots;
+  std::vector<Entry> W;  // (n+1), first nw used
+  int nw = 0;
+  bool ws_valid = false;                 // W, M and gram agree with the current L and rows
+  std::vector<int> pos;                  // (rows) position in W or -1
+  std::vector<signed char> bound_state;  // (n) warm-start side per bound
+  std::vector<signed char> ineq_state;   // (n_ineq) warm-start side per inequality row
+  std::vector<char> dropped;             // (rows) equality dropped as linearly dependent
+  detail::GramLdl gram;
+  Eigen::VectorXd dW, mu, mustar, coef, r;  // (n+1)
+  Eigen::VectorXd scratch;                  // (n+1)
+
+  Eigen::VectorXd g_eff, xu, x, v, xk, hx, dir;  // (n)
+  Eigen::VectorXd x_out, y_eq, y_ineq, y_bounds;
+  int iterations = 0;
+  bool solved_once = false;
+  std::array<char, 200> msg{};
+
+  const char* say(const char* fmt, ...) {
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(msg.data(), msg.size(), fmt, args);
+    va_end(args);
+    return msg.data();
+  }
+
+  const char* row_name(int row, char* buf, size_t size) const {
+    const int n = dims.n, ni = dims.n_ineq;
+    if (row < n)
+      std::snprintf(buf, size, "bound %d", row);
+    else if (row < n + ni)
+      std::snprintf(buf, size, "inequality row %d", row - n);
+    else
+      std::snprintf(buf, size, "equality row %d", row - n - ni);
+    return buf;
+  }
+
+  // ---- validation -------------------------------------------------------------------------
+  const char* validate(const Problem& p, unsigned changed) {
+    const Dimensions d = p.dimensions();
+    if (d.n > max.n || d.n_eq > max.n_eq || d.n_ineq > max.n_ineq)
+      return say("dimensions (n %d, n_eq %d, n_ineq %d) exceed the solver's maximum (%d, %d, %d)",
+                 d.n, d.n_eq, d.n_ineq, max.n, max.n_eq, max.n_ineq);
+    if (p.H.rows() != d.n || p.H.cols() != d.n) return say("H is not n x n (n = %d)", d.n);
+    if (p.A_eq.rows() != d.n_eq || p.A_eq.cols() != d.n)
+      return say("A_eq is not n_eq x n (%d x %d)", d.n_eq, d.n);
+    if (p.A.rows() != d.n_ineq || p.A.cols() != d.n)
+      return say("A is not n_ineq x n (%d x %d)", d.n_ineq, d.n);
+    if (p.u.size() != d.n_ineq) return say("u has size %d, l has %d", int(p.u.size()), d.n_ineq);
+    if (p.lb.size() != d.n || p.ub.size() != d.n) return say("lb or ub is not of size n = %d", d.n);
+    int br = 0, bc = 0;
+    if (changed & UpdateHessian) {
+      for (int c = 0; c < d.n; ++c)
+        for (int r2 = c; r2 < d.n; ++r2)
+          if (!std::isfinite(p.H(r2, c))) return say("H(%d, %d) is not finite", r2, c);
+    }
+    if (changed & UpdateConstraints) {
+      if (!all_finite(p.A, &br, &bc)) return say("A(%d, %d) is not finite", br, bc);
+      if (!all_finite(p.A_eq, &br, &bc)) return say("A_eq(%d, %d) is not finite", br, bc);
+    }
+    for (int i = 0; i < d.n; ++i)
+      if (!std::isfinite(p.g[i])) return say("g[%d] is not finite", i);
+    for (int i = 0; i < d.n_eq; ++i)
+      if (!std::isfinite(p.b_eq[i])) return say("b_eq[%d] is not finite", i);
+    for (int i = 0; i < d.n_ineq; ++i) {
+      if (std::isnan(p.l[i]) || std::isnan(p.u[i])) return say("l[%d] or u[%d] is NaN", i, i);
+      if (p.l[i] > p.u[i]) return say("l[%d] = %g > u[%d] = %g", i, p.l[i], i, p.u[i]);
+      if (p.l[i] == kInf || p.u[i] == -kInf)
+        return say(
+            "inequality row %d has an infinite "
+            "bound on the wrong side",
+            i);
+    }
+    for (int i = 0; i < d.n; ++i) {
+      if (std::isnan(p.lb[i]) || std::isnan(p.ub[i])) return say("lb[%d] or ub[%d] is NaN", i, i);
+      if (p.lb[i] > p.ub[i]) return say("lb[%d] = %g > ub[%d] = %g", i, p.lb[i], i, p.ub[i]);
+      if (p.lb[i] == kInf || p.ub[i] == -kInf)
+        return say(
+            "bound %d is infinite on the wrong "
+            "side",
+            i);
+    }
+    return nullptr;
+  }
+
+  // ---- factorisation of H -----------------------------------------------------------------
+  void load_h(const Problem& p, double shift) {
+    const int n = dims.n;
+    auto Lb = L.topLeftCorner(n, n);
+    Lb.triangularView<Eigen::Lower>() = p.H.triangularView<Eigen::Lower>();
+    Lb.diagonal().array() += shift;
+  }
+
+  // Returns false (message set) if H is not convex.
+  bool factor(const Problem& p) {
+    const int n = dims.n;
+    h_scale = 1.0;
+    for (int i = 0; i < n; ++i) h_scale = std::max(h_scale, std::abs(p.H(i, i)));
+    proximal = false;
+    eps = 0.0;
+    load_h(p, 0.0);
+    int fail = detail::cholesky_lower_inplace(L.topLeftCorner(n, n));
+    if (fail < 0) {
+      const double min_pivot = n > 0 ? L.diagonal().head(n).array().square().minCoeff() : 1.0;
+      if (min_pivot >= kSingularPivot * h_scale) return true;
+    }
+    // semidefinite or non-convex: H + τI must be positive definite for H to be convex
+    load_h(p, settings.nonconvex_tolerance * h_scale);
+    fail = detail::cholesky_lower_inplace(L.topLeftCorner(n, n));
+    if (fail >= 0) {
+      say("H has negative curvature (Cholesky pivot %d fails even with H + %gI)", fail,
+          settings.nonconvex_tolerance * h_scale);
+      return false;
+    }
+    eps = std::max(settings.proximal_epsilon, 10.0 * settings.nonconvex_tolerance) * h_scale;
+    load_h(p, eps);
+    detail::cholesky_lower_inplace(L.topLeftCorner(n, n));
+    proximal = true;
+    return true;
+  }
+
+  // ---- working-set bookkeeping ------------------------------------------------------------
+  double bound_of(int row, int side) const { return side > 0 ? rows.hi(row) : rows.lo(row); }
+  signed char& state(int row) { return row < dims.n ? bound_state[row] : ineq_state[row - dims.n]; }
+  void clear_states() {
+    std::fill(bound_state.begin(), bound_state.end(), 0);
+    std::fill(ineq_state.begin(), ineq_state.end(), 0);
+  }
+
+  // m = L⁻¹ σ aᵀ into slot column, exploiting the leading zeros of a.
+  void compute_m(int row, int side, int slot) {
+    const int n = dims.n;
+    auto m = M.col(slot).head(n);
+    m.setZero();
+    rows.axpy(row, static_cast<double>(side), m.data());
+    const int f = rows.first(row);
+    if (f < n)
+      L.block(f, f, n - f, n - f).triangularView<Eigen::Lower>().solveInPlace(m.segment(f, n - f));
+  }
+
+  double compute_d(const Entry& e) const {
+    return e.side * (bound_of(e.row, e.side) - rows.dot(e.row, xu.data()));
+  }
+
+  // Gram row of slot against W, then the candidate pivot.
+  double prepare(int row, int slot) {
+    const int n = dims.n;
+    auto m = M.col(slot).head(n);
+    for (int k = 0; k < nw; ++k) {
+      const int f = std::max(rows.first(row), rows.first(W[k].row));
+      r[k] = f < n ? M.col(W[k].slot).segment(f, n - f).dot(m.segment(f, n - f)) : 0.0;
+    }
+    return gram.prepare(r.data(), m.squaredNorm());
+  }
+
+  void append(int row, int side, int slot, double mu_new) {
+    gram.append();
+    W[nw] = Entry{row, static_cast<signed char>(side), slot};
+    mu[nw] = mu_new;
+    dW[nw] = compute_d(W[nw]);
+    pos[row] = nw;
+    ++nw;
+  }
+
+  void remove(int k) {
+    pos[W[k].row] = -1;
+    free_slots.push_back(W[k].slot);
+    gram.remove(k);
+    for (int i = k + 1; i < nw; ++i) {
+      W[i - 1] = W[i];
+      mu[i - 1] = mu[i];
+      dW[i - 1] = dW[i];
+      pos[W[i - 1].row] = i - 1;
+    }
+    --nw;
+  }
+
+  void clear_working_set() {
+    for (int k = 0; k < nw; ++k) pos[W[k].row] = -1;
+    nw = 0;
+    gram.clear();
+    free_slots.clear();
+    for (int s = dims.n; s >= 0; --s) free_slots.push_back(s);
+  }
+
+  // Adds a row during a rebuild; returns false if it is dependent on W (then it is skipped).
+  bool try_add(int row, int side) {
+    const int slot = free_slots.back();
+    compute_m(row, side, slot);
+    const double s = M.col(slot).head(dims.n).squaredNorm();
+    const double pivot = prepare(row, slot);
+    if (!(pivot > settings.zero_tolerance * s)) return false;
+    free_slots.pop_back();
+    append(row, side, slot, 0.0);
+    return true;
+  }
+
+  // Rebuilds W from the equalities and the warm-start states.
+  void rebuild() {
+    clear_working_set();
+    const int n = dims.n, ni = dims.n_ineq, ne = dims.n_eq;
+    for (int i = 0; i < ne; ++i) {
+      const int row = n + ni + i;
+      dropped[row] = (rows.norm(row) > 0.0 && try_add(row, 1)) ? 0 : 1;
+    }
+    if (settings.warm_start)
+      for (int row = 0; row < n + ni; ++row) {
+        const int side = state(row);
+        if (side == 0) continue;
+        if (nw >= n || !std::isfinite(bound_of(row, side)) || rows.norm(row) == 0.0 ||
+            !try_add(row, side))
+          state(row) = 0;
+      }
+    ws_valid = true;
+  }
+
+  // ---- the dual active-set iterations -----------------------------------------------------
+  void compute_x() {
+    const int n = dims.n;
+    auto vv = v.head(n);
+    vv.setZero();
+    for (int k = 0; k < nw; ++k) {
+      const int f = rows.first(W[k].row);
+      vv.segment(f, n - f).noalias() -= mu[k] * M.col(W[k].slot).segment(f, n - f);
+    }
+    L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(vv);
+    x.head(n) = xu.head(n) + vv;
+  }
+
+  // Most violated row outside W (scaled by its norm); returns -1 if none beyond tolerance.
+  int most_violated(int* side_out) const {
+    const int n = dims.n, rows_n = n + dims.n_ineq;  // equalities are never added
+    const double xn = n > 0 ? x.head(n).lpNorm<Eigen::Infinity>() : 0.0;
+    const double tol = settings.primal_tolerance;
+    double best = 0.0;
+    int best_row = -1;
+    for (int row = 0; row < rows_n; ++row) {
+      if (pos[row] >= 0) continue;
+      const double nr = rows.norm(row);
+      if (nr == 0.0) continue;
+      const double ax = rows.dot(row, x.data());
+      const double hi = rows.hi(row), lo = rows.lo(row);
+      const double vh = ax - hi, vl = lo - ax;
+      if (vh > 0.0 && vh > tol * std::max({1.0, std::abs(hi), nr * xn}) && vh / nr > best) {
+        best = vh / nr;
+        best_row = row;
+        *side_out = 1;
+      } else if (vl > 0.0 && vl > tol * std::max({1.0, std::abs(lo), nr * xn}) && vl / nr > best) {
+        best = vl / nr;
+        best_row = row;
+        *side_out = -1;
+      }
+    }
+    return best_row;
+  }
+
+  // Runs the iterations from μ = 0 on the current W. Returns Optimal or a failure status.
+  Status iterate() {
+    const double dual_tol = settings.dual_tolerance;
+    for (;;) {
+      if (iterations >= settings.max_iterations) {
+        compute_x();
+        say("iteration limit (%d) reached", settings.max_iterations);
+        return Status::IterationLimit;
+      }
+      // dual solve on W: G μ* = -d_W
+      for (int k = 0; k < nw; ++k) mustar[k] = -dW[k];
+      gram.solve(mustar.data());
+      int block = -1;
+      double tmin = kInf;
+      for (int k = 0; k < nw; ++k) {
+        if (rows.is_equality(W[k].row) || mustar[k] >= -dual_tol) continue;
+        const double t = mu[k] / (mu[k] - mustar[k]);
+        if (t < tmin || (t == tmin && mustar[k] < mustar[block])) {
+          tmin = t;
+          block = k;
+        }
+      }
+      if (block >= 0) {  // dual step towards μ*, dropping the first multiplier to reach zero
+        for (int k = 0; k < nw; ++k) mu[k] += tmin * (mustar[k] - mu[k]);
+        remove(block);
+        ++iterations;
+        continue;
+      }
+      for (int k = 0; k < nw; ++k) mu[k] = mustar[k];
+      compute_x();
+      int side = 0;
+      const int row = most_violated(&side);
+      if (row < 0) return Status::Optimal;
+      ++iterations;
+      if (!add_violated(row, side)) return Status::PrimalInfeasible;
+    }
+  }
+
+  // Adds the violated row; if it depends on W, moves μ along the null-space direction until an
+  // inequality multiplier of W reaches zero (dropping it), or proves infeasibility.
+  bool add_violated(int row, int side) {
+    const int slot = free_slots.back();
+    free_slots.pop_back();
+    compute_m(row, side, slot);
+    const double s = M.col(slot).head(dims.n).squaredNorm();
+    double mu_new = 0.0;
+    for (;;) {
+      const double pivot = prepare(row, slot);
+      if (pivot > settings.zero_tolerance * s) {
+        append(row, side, slot, mu_new);
+        return true;
+      }
+      gram.coefficients(coef.data());  // m ≈ M_Wᵀ c: direction p = (-c, 1)
+      double pmax = 1.0;
+      for (int k = 0; k < nw; ++k) pmax = std::max(pmax, std::abs(coef[k]));
+      int block = -1;
+      double tmin = kInf;
+      for (int k = 0; k < nw; ++k) {
+        if (rows.is_equality(W[k].row) || coef[k] <= settings.zero_tolerance * pmax) continue;
+        const double t = mu[k] / coef[k];
+        if (t < tmin) {
+          tmin = t;
+          block = k;
+        }
+      }
+      if (block < 0) {
+        free_slots.push_back(slot);
+        char name[64];
+        say("%s (%s side) cannot be satisfied together with the active constraints",
+            row_name(row, name, sizeof name), side > 0 ? "upper" : "lower");
+        return false;
+      }
+      for (int k = 0; k < nw; ++k) mu[k] -= tmin * coef[k];
+      mu_new += tmin;
+      remove(block);
+    }
+  }
+
+  // ---- proximal rounds and the unconstrained minimiser ------------------------------------
+  void unconstrained_minimiser() {
+    const int n = dims.n;
+    auto xuu = xu.head(n);
+    xuu = -g_eff.head(n);
+    auto Lb = L.topLeftCorner(n, n);
+    Lb.triangularView<Eigen::Lower>().solveInPlace(xuu);
+    Lb.triangularView<Eigen::Lower>().adjoint().solveInPlace(xuu);
+    for (int k = 0; k < nw; ++k) dW[k] = compute_d(W[k]);
+    for (int k = 0; k < nw; ++k) mu[k] = 0.0;
+  }
+
+  // True if dir (normalised step of a non-converging proximal round) is a recession direction
+  // along which the objective decreases without bound: H d = 0, g·d < 0, all rows allow it.
+  bool is_unbounded_direction(const Problem& p) {
+    const int n = dims.n;
+    auto d = dir.head(n);
+    const double dn = d.lpNorm<Eigen::Infinity>();
+    if (!(dn > 0.0)) return false;
+    d /= dn;
+    symmetric_product(p.H, d, hx.head(n));
+    if (hx.head(n).lpNorm<Eigen::Infinity>() > 1e-7 * h_scale) return false;
+    if (!(p.g.dot(d) < -1e-9 * std::max(1.0, p.g.lpNorm<Eigen::Infinity>()))) return false;
+    const double tol = 1e-8;
+    for (int row = 0; row < rows.size(); ++row) {
+      const double ad = rows.dot(row, d.data()) / std::max(1.0, rows.norm(row));
+      if (std::isfinite(rows.hi(row)) && ad > tol) return false;
+      if (std::isfinite(rows.lo(row)) && ad < -tol) return false;
+    }
+    return true;
+  }
+
+  Status run(const Problem& p) {
+    const int n = dims.n;
+    g_eff.head(n) = p.g;
+    if (!proximal) {
+      unconstrained_minimiser();
+      return iterate();
+    }
+    // proximal point: x_{k+1} = argmin f(x) + ε/2 ‖x - x_k‖², i.e. g_eff = g - ε x_k
+    auto xkk = xk.head(n);
+    if (!settings.warm_start)
+      xkk.setZero();
+    else
+      xkk = x_out.head(n);
+    double last_step = kInf;
+    for (int round = 0; round < settings.max_proximal_rounds; ++round) {
+      g_eff.head(n) = p.g - eps * xkk;
+      unconstrained_minimiser();
+      const Status s = iterate();
+      if (s != Status::Optimal) return s;
+      dir.head(n) = x.head(n) - xkk;
+      const double step = dir.head(n).lpNorm<Eigen::Infinity>();
+      if (step <= settings.proximal_tolerance * (1.0 + x.head(n).lpNorm<Eigen::Infinity>()))
+        return Status::Optimal;
+      if (round >= 3 && step >= 0.999 * last_step && is_unbounded_direction(p)) {
+        say("objective unbounded below along a direction of zero curvature");
+        return Status::Unbounded;
+      }
+      last_step = step;
+      xkk = x.head(n);
+    }
+    say("proximal rounds (%d) did not converge", settings.max_proximal_rounds);
+    return Status::IterationLimit;
+  }
+
+  // ---- outputs ----------------------------------------------------------------------------
+  void write_outputs() {
+    const int n = dims.n, ni = dims.n_ineq;
+    x_out.head(n) = x.head(n);
+    y_eq.head(dims.n_eq).setZero();
+    y_ineq.head(ni).setZero();
+    y_bounds.head(n).setZero();
+    clear_states();
+    for (int k = 0; k < nw; ++k) {
+      const Entry& e = W[k];
+      const double y = e.side * mu[k];
+      if (e.row < n)
+        y_bounds[e.row] = y;
+      else if (e.row < n + ni)
+        y_ineq[e.row - n] = y;
+      else
+        y_eq[e.row - n - ni] = y;
+      if (e.row < n + ni) state(e.row) = e.side;
+    }
+  }
+
+  // A dropped (dependent) equality must hold at the solution, else its right side conflicts.
+  const char* check_dropped_equalities() {
+    const int n = dims.n, ni = dims.n_ineq;
+    const double xn = x.head(n).lpNorm<Eigen::Infinity>();
+    for (int i = 0; i < dims.n_eq; ++i) {
+      const int row = n + ni + i;
+      if (!dropped[row]) continue;
+      const double viol = std::abs(rows.dot(row, x.data()) - rows.lo(row));
+      if (viol >
+          settings.primal_tolerance * std::max({1.0, std::abs(rows.lo(row)), rows.norm(row) * xn}))
+        return say(
+            "equality row %d is linearly dependent on the others with an inconsistent "
+            "right-hand side",
+            i);
+    }
+    return nullptr;
+  }
 };
 
 Solver::Solver(const Dimensions& max, const Settings& settings)
-    : w_(std::make_unique<Workspace>()) {
-  w_->max = max;
-  w_->settings = settings;
-  w_->x = Eigen::VectorXd::Zero(max.n);
-  w_->y_eq = Eigen::VectorXd::Zero(max.n_eq);
-  w_->y_ineq = Eigen::VectorXd::Zero(max.n_ineq);
-  w_->y_bounds = Eigen::VectorXd::Zero(max.n);
-}
+    : w_(std::make_unique<Workspace>(max, settings)) {}
 Solver::~Solver() = default;
 Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
 
-Result Solver::solve(const Problem&, unsigned) {
-  Result r;
-  r.status = Status::InvalidInput;
-  r.message = "not implemented yet";
-  return r;
+Result Solver::solve(const Problem& problem, unsigned changed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Workspace& w = *w_;
+  Result res;
+  auto finish = [&](Status s, const char* message) {
+    res.status = s;
+    res.message = message ? message : "";
+    res.iterations = w.iterations;
+    res.solve_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  };
+
+  const Dimensions d = problem.dimensions();
+  if (d.n != w.dims.n || d.n_eq != w.dims.n_eq || d.n_ineq != w.dims.n_ineq || !w.factor_valid ||
+      !w.structure_valid)
+    changed = UpdateAll;
+  w.iterations = 0;
+  if (const char* bad = w.validate(problem, changed)) {
+    w.factor_valid = w.structure_valid = w.ws_valid = false;
+    return finish(Status::InvalidInput, bad);
+  }
+  if (w.solved_once && (d.n != w.dims.n || d.n_eq != w.dims.n_eq || d.n_ineq != w.dims.n_ineq)) {
+    w.clear_states();  // a working set of other dimensions means nothing here
+    w.x_out.setZero();
+  }
+  w.dims = d;
+  w.solved_once = true;
+  const int n = d.n;
+
+  if (changed & UpdateConstraints) {
+    w.rows.set_matrices(problem);
+    w.structure_valid = true;
+    w.ws_valid = false;
+  }
+  if (changed & UpdateHessian) {
+    w.ws_valid = false;
+    w.factor_valid = false;
+    if (!w.factor(problem)) {
+      w.x.head(n).setZero();
+      w.write_outputs();
+      return finish(Status::NonConvex, w.msg.data());
+    }
+    w.factor_valid = true;
+  }
+  w.rows.set_vectors(problem);
+
+  // a zero row constrains nothing but its own bounds
+  for (int row = n; row < w.rows.size(); ++row) {
+    if (w.rows.norm(row) != 0.0) continue;
+    if (w.rows.lo(row) > w.settings.primal_tolerance ||
+        w.rows.hi(row) < -w.settings.primal_tolerance) {
+      char name[64];
+      w.x.head(n).setZero();
+      w.write_outputs();
+      return finish(Status::PrimalInfeasible,
+                    w.say("%s is zero but excludes 0", w.row_name(row, name, sizeof name)));
+    }
+  }
+
+  // working set: keep it if nothing structural changed, else rebuild from the states
+  if (w.ws_valid && w.settings.warm_start) {
+    for (int k = w.nw - 1; k >= 0; --k) {
+      const Entry& e = w.W[k];
+      if (!std::isfinite(w.bound_of(e.row, e.side))) w.remove(k);
+    }
+  } else {
+    if (!w.settings.warm_start) w.clear_states();
+    w.rebuild();
+  }
+
+  Status s = w.run(problem);
+  if (s == Status::Optimal && w.check_dropped_equalities() != nullptr) s = Status::PrimalInfeasible;
+  if (!w.x.head(n).allFinite()) {  // never hand back garbage
+    w.x.head(n).setZero();
+    w.ws_valid = false;
+    w.nw = 0;
+    if (s == Status::Optimal) s = Status::IterationLimit;
+    w.say("numerical breakdown: the iterate became non-finite");
+  }
+  w.write_outputs();
+  res.objective = objective(problem, w.x_out.head(n));
+  return finish(s, s == Status::Optimal ? "optimal" : w.msg.data());
 }
 
 Eigen::Map<const Eigen::VectorXd> Solver::x() const {
-  return {w_->x.data(), w_->dims.n};
+  return {w_->x_out.data(), w_->dims.n};
 }
 Eigen::Map<const Eigen::VectorXd> Solver::y_eq() const {
   return {w_->y_eq.data(), w_->dims.n_eq};
@@ -41,18 +632,30 @@ Eigen::Map<const Eigen::VectorXd> Solver::y_ineq() const {
 Eigen::Map<const Eigen::VectorXd> Solver::y_bounds() const {
   return {w_->y_bounds.data(), w_->dims.n};
 }
-RowState Solver::ineq_state(int) const {
-  return RowState::Inactive;
+RowState Solver::ineq_state(int i) const {
+  return static_cast<RowState>(w_->ineq_state[i]);
 }
-RowState Solver::bound_state(int) const {
-  return RowState::Inactive;
+RowState Solver::bound_state(int i) const {
+  return static_cast<RowState>(w_->bound_state[i]);
 }
-void Solver::set_ineq_state(int, RowState) {}
-void Solver::set_bound_state(int, RowState) {}
+void Solver::set_ineq_state(int i, RowState s) {
+  w_->ineq_state[i] = static_cast<signed char>(s);
+  w_->ws_valid = false;
+}
+void Solver::set_bound_state(int i, RowState s) {
+  w_->bound_state[i] = static_cast<signed char>(s);
+  w_->ws_valid = false;
+}
 int Solver::active_count() const {
-  return 0;
+  int c = 0;
+  for (int i = 0; i < w_->dims.n; ++i) c += w_->bound_state[i] != 0;
+  for (int i = 0; i < w_->dims.n_ineq; ++i) c += w_->ineq_state[i] != 0;
+  return c;
 }
-void Solver::reset_working_set() {}
+void Solver::reset_working_set() {
+  w_->clear_states();
+  w_->ws_valid = false;
+}
 const Settings& Solver::settings() const {
   return w_->settings;
 }

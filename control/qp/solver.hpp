@@ -142,6 +142,10 @@ KktResiduals kkt_residuals(const Problem& problem, const Eigen::Ref<const Eigen:
                            const Eigen::Ref<const Eigen::VectorXd>& y_ineq,
                            const Eigen::Ref<const Eigen::VectorXd>& y_bounds);
 
+/// out = H x with H read from its lower triangle (n x n, x and out of size n). No allocation.
+void symmetric_product(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                       const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out);
+
 /// ½ xᵀHx + gᵀx (H read from its lower triangle), for any caller.
 double objective(const Problem& problem, const Eigen::Ref<const Eigen::VectorXd>& x);
 

@@ -1,0 +1,39 @@
+// LDLᵀ factor of the working set's Gram matrix G = M_W M_Wᵀ (DAQP's recursive LDLᵀ), updated
+// by appending a row and by removing any row, so that no iteration re-factorises.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace corniche::qp::detail {
+
+class GramLdl {
+ public:
+  /// Sizes every buffer for up to `capacity` rows.
+  explicit GramLdl(int capacity);
+
+  int size() const { return size_; }
+  void clear() { size_ = 0; }
+
+  /// Prepares appending a row m with r = M_W m (size()) and s = ‖m‖². Returns the new pivot
+  /// s - rᵀG⁻¹r: the squared distance of m from the span of the rows (≈ 0 if dependent).
+  double prepare(const double* r, double s);
+  /// Appends the prepared row (its pivot must be positive).
+  void append();
+  /// c = G⁻¹ r for the prepared r (size()): m ≈ M_Wᵀ c when m is dependent.
+  void coefficients(double* c) const;
+  /// Removes row k (0 ≤ k < size()) by a rank-one update of the trailing factor.
+  void remove(int k);
+  /// b ← G⁻¹ b in place (size()).
+  void solve(double* b) const;
+
+ private:
+  int capacity_ = 0;
+  int size_ = 0;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> L_;  // unit lower
+  Eigen::VectorXd D_;                                                         // (capacity) pivots
+  Eigen::VectorXd l_new_;  // (capacity) prepared row of L
+  Eigen::VectorXd work_;   // (capacity)
+  double d_new_ = 0.0;
+};
+
+}  // namespace corniche::qp::detail

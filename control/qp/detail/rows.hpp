@@ -1,0 +1,63 @@
+// The constraint rows of a Problem in one index space, general rows stored sparse.
+//
+// Row r: 0 ≤ r < n are the bounds (a_r = e_r), then the n_ineq rows of A, then the n_eq rows of
+// A_eq. Every row is two-sided lo_r ≤ a_r x ≤ hi_r (equalities have lo = hi). Storing A's rows
+// compressed is what makes contact-wrench problems fast: each friction/CoP row touches 6 columns.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "control/qp/solver.hpp"
+
+namespace corniche::qp::detail {
+
+class RowTable {
+ public:
+  /// Sizes every buffer for problems up to `max`.
+  explicit RowTable(const Dimensions& max);
+
+  /// Copies the sparsity and values of A and A_eq (after a structure change).
+  void set_matrices(const Problem& p);
+  /// Copies l, u, lb, ub, b_eq.
+  void set_vectors(const Problem& p);
+
+  int n() const { return n_; }
+  int n_ineq() const { return n_ineq_; }
+  int size() const { return n_ + n_ineq_ + n_eq_; }
+  bool is_equality(int r) const { return r >= n_ + n_ineq_; }
+  double lo(int r) const { return lo_[r]; }
+  double hi(int r) const { return hi_[r]; }
+  /// ‖a_r‖₂ (1 for bounds).
+  double norm(int r) const { return norm_[r]; }
+  /// Index of the first non-zero column of a_r (n if the row is zero).
+  int first(int r) const { return first_[r]; }
+
+  /// a_r · x (x of size ≥ n).
+  double dot(int r, const double* x) const {
+    if (r < n_) return x[r];
+    double s = 0.0;
+    const int g = r - n_;
+    for (int k = start_[g]; k < start_[g + 1]; ++k) s += val_[k] * x[col_[k]];
+    return s;
+  }
+  /// y += alpha a_r (y of size ≥ n).
+  void axpy(int r, double alpha, double* y) const {
+    if (r < n_) {
+      y[r] += alpha;
+      return;
+    }
+    const int g = r - n_;
+    for (int k = start_[g]; k < start_[g + 1]; ++k) y[col_[k]] += alpha * val_[k];
+  }
+
+ private:
+  int n_ = 0, n_ineq_ = 0, n_eq_ = 0;
+  std::vector<int> start_;  // (n_ineq + n_eq + 1) CSR row starts of the general rows
+  std::vector<int> col_;    // (nnz) column indices
+  std::vector<double> val_;
+  std::vector<int> first_;          // (rows)
+  Eigen::VectorXd norm_, lo_, hi_;  // (rows)
+};
+
+}  // namespace corniche::qp::detail

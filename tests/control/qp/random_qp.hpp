@@ -1,0 +1,70 @@
+// Random QPs whose solution is known by construction (DAQP's generate_test_QP idea): pick x*,
+// the active set and multipliers of the right signs, then derive g from stationarity.
+#pragma once
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "control/qp/solver.hpp"
+
+namespace corniche::qp::testing {
+
+struct KnownQp {
+  Problem problem;
+  Eigen::VectorXd x, y_eq, y_ineq, y_bounds;  // the optimum and its multipliers
+};
+
+/// Symmetric positive definite (n x n) with condition number `cond` (eigenvalues log-spaced).
+inline Eigen::MatrixXd random_spd(int n, double cond, std::mt19937& rng) {
+  std::normal_distribution<double> N(0.0, 1.0);
+  Eigen::MatrixXd G(n, n);
+  for (int i = 0; i < n * n; ++i) G.data()[i] = N(rng);
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(G);
+  const Eigen::MatrixXd Q = qr.householderQ();
+  Eigen::VectorXd ev(n);
+  for (int i = 0; i < n; ++i) ev[i] = std::pow(cond, n > 1 ? double(i) / (n - 1) : 0.0);
+  Eigen::MatrixXd H = Q * ev.asDiagonal() * Q.transpose();
+  return 0.5 * (H + H.transpose());
+}
+
+/// A QP with a unique known optimum: about `active_fraction` of the rows and bounds active
+/// (never more than n - n_eq active), strictly complementary multipliers.
+inline KnownQp random_known_qp(const Dimensions& d, double cond, double active_fraction,
+                               std::mt19937& rng) {
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  KnownQp k{Problem(d), {}, {}, {}, {}};
+  Problem& p = k.problem;
+  p.H = random_spd(d.n, cond, rng);
+  for (int i = 0; i < p.A.size(); ++i) p.A.data()[i] = N(rng);
+  for (int i = 0; i < p.A_eq.size(); ++i) p.A_eq.data()[i] = N(rng);
+  k.x = Eigen::VectorXd::NullaryExpr(d.n, [&] { return N(rng); });
+  k.y_eq = Eigen::VectorXd::NullaryExpr(d.n_eq, [&] { return N(rng); });
+  k.y_ineq = Eigen::VectorXd::Zero(d.n_ineq);
+  k.y_bounds = Eigen::VectorXd::Zero(d.n);
+  p.b_eq = p.A_eq * k.x;
+  int budget = d.n - d.n_eq;
+  const Eigen::VectorXd ax = p.A * k.x;
+  auto pick = [&](double value, double& lo, double& hi, double& y) {
+    const double r = U(rng);
+    if (budget > 0 && r < active_fraction) {
+      --budget;
+      const double mag = 0.1 + U(rng);
+      if (U(rng) < 0.5) {
+        hi = value, lo = U(rng) < 0.3 ? -INFINITY : value - 0.5 - U(rng), y = mag;
+      } else {
+        lo = value, hi = U(rng) < 0.3 ? INFINITY : value + 0.5 + U(rng), y = -mag;
+      }
+    } else {
+      lo = U(rng) < 0.2 ? -INFINITY : value - 0.1 - U(rng);
+      hi = U(rng) < 0.2 ? INFINITY : value + 0.1 + U(rng);
+      y = 0.0;
+    }
+  };
+  for (int i = 0; i < d.n_ineq; ++i) pick(ax[i], p.l[i], p.u[i], k.y_ineq[i]);
+  for (int i = 0; i < d.n; ++i) pick(k.x[i], p.lb[i], p.ub[i], k.y_bounds[i]);
+  p.g = -(p.H * k.x + p.A_eq.transpose() * k.y_eq + p.A.transpose() * k.y_ineq + k.y_bounds);
+  return k;
+}
+
+}  // namespace corniche::qp::testing
