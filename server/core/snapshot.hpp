@@ -34,6 +34,9 @@ struct RobotLayout {
   std::vector<std::string> link_names;      ///< (n_links) URDF links, `link_poses` order
   std::vector<std::string> object_names;    ///< (n_objects) scene objects, `object_poses` order
   std::vector<std::string> surface_names;   ///< robot contact surfaces of the description
+  /// (n_surfaces) contact polygon of each surface in its frame (x, y), m, counter-clockwise
+  std::vector<std::vector<Eigen::Vector2d>> surface_polygons;
+  std::vector<double> surface_friction;  ///< (n_surfaces) Coulomb coefficient of each surface
 };
 
 /// The stance sequence as the controller currently holds it (changes only between steps,

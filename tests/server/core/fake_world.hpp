@@ -1,0 +1,122 @@
+// A small deterministic plant for loop tests: joints as unit masses under the PD law
+// (semi-implicit Euler), a fixed base, two soles on a floor plane, and one box object. The
+// scene is built in code so the tests need neither Bullet nor the scene files.
+#pragma once
+
+#include <memory>
+
+#include "server/core/hold_brain.hpp"
+#include "server/core/world.hpp"
+
+namespace corniche::core::testing {
+
+inline scene::Contact sole(const std::string& side, double x, double y) {
+  scene::Contact k;
+  k.robot_surface = side;
+  k.environment_surface = "floor";
+  k.pose.position = Eigen::Vector3d(x, y, 0.0);
+  return k;
+}
+
+/// Floor plane, a table box (top at z = 0.7) and a box object on it; a 5-stance walk.
+inline std::shared_ptr<scene::Scene> make_scene() {
+  auto s = std::make_shared<scene::Scene>();
+  s->name = "fake";
+  scene::Terrain floor;
+  floor.name = "floor";
+  floor.kind = scene::TerrainKind::Plane;
+  s->terrain.push_back(floor);
+  scene::Terrain table;
+  table.name = "table";
+  table.kind = scene::TerrainKind::Box;
+  table.pose.position = Eigen::Vector3d(0.6, 0.0, 0.35);
+  table.size = Eigen::Vector3d(0.4, 0.8, 0.7);
+  s->terrain.push_back(table);
+  scene::Object box;
+  box.name = "box";
+  box.size = Eigen::Vector3d(0.2, 0.2, 0.2);
+  box.pose.position = Eigen::Vector3d(0.6, 0.0, 0.8);
+  s->objects.push_back(box);
+  scene::Object far_box = box;
+  far_box.name = "far_box";
+  far_box.pose.position = Eigen::Vector3d(5.0, 0.0, 0.1);
+  s->objects.push_back(far_box);
+  for (int i = 0; i < 5; ++i) {
+    scene::Stance st;
+    st.label = "s" + std::to_string(i);
+    st.contacts.push_back(sole("left_sole", 0.1 * i, 0.1));
+    st.contacts.push_back(sole("right_sole", 0.1 * i, -0.1));
+    s->stances.push_back(st);
+  }
+  return s;
+}
+
+class FakePlant final : public Plant {
+ public:
+  explicit FakePlant(const scene::Scene& s) : scene_(s) {
+    layout_.joint_names = {"j0", "j1", "j2"};
+    layout_.link_names = {"base", "l0", "l1", "l2"};
+    for (const auto& o : s.objects) layout_.object_names.push_back(o.name);
+    layout_.surface_names = {"left_sole", "right_sole", "left_palm"};
+    reset();
+  }
+  const RobotLayout& layout() const override { return layout_; }
+  double dt() const override { return 1e-3; }
+  void reset() override {
+    q_ = Eigen::Vector3d(0.3, -0.2, 0.1);
+    v_ = Eigen::Vector3d::Zero();
+    tau_ = Eigen::Vector3d::Zero();
+    target_ =
+        JointTargets{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    t_ = 0.0;
+  }
+  void command(const JointTargets& t) override { target_ = t; }
+  void step() override {
+    // a slow oscillation of the targets' reference keeps the state changing under a hold
+    tau_ = 40.0 * (target_.q - q_) + 2.0 * (target_.v - v_) + target_.tau;
+    tau_[0] += std::sin(7.0 * t_);
+    v_ += dt() * tau_;
+    q_ += dt() * v_;
+    t_ += dt();
+  }
+  void measure(PlantState& out) const override {
+    out.base.position = Eigen::Vector3d(0.0, 0.0, 0.8);
+    out.base_twist.setZero();
+    out.q = q_;
+    out.dq = v_;
+    out.tau = tau_;
+    out.link_poses.assign(4, out.base);
+    out.object_poses.clear();
+    for (const auto& o : scene_.objects) out.object_poses.push_back(o.pose);
+    out.object_twists.assign(scene_.objects.size(), Eigen::Matrix<double, 6, 1>::Zero());
+    out.contacts.resize(2);
+    out.contacts[0] =
+        ContactWrench{"left_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero()};
+    out.contacts[1] =
+        ContactWrench{"right_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero()};
+    out.com = Eigen::Vector3d(0.0, 0.0, 0.75);
+  }
+
+ private:
+  const scene::Scene& scene_;
+  RobotLayout layout_;
+  Eigen::Vector3d q_, v_, tau_;
+  JointTargets target_;
+  double t_ = 0.0;
+};
+
+/// A factory of fake worlds; any scene name loads the fake scene, except "missing".
+inline WorldFactory fake_factory() {
+  return [](const std::filesystem::path& file) {
+    if (file == "missing") throw std::runtime_error("missing: no such scene file");
+    World w;
+    auto s = make_scene();
+    s->name = file.string();
+    w.scene = s;
+    w.plant = std::make_unique<FakePlant>(*s);
+    w.brain = std::make_unique<HoldBrain>(w.scene, w.plant->layout().surface_names);
+    return w;
+  };
+}
+
+}  // namespace corniche::core::testing
