@@ -1,0 +1,37 @@
+// Every tuning constant of the preview controller, with its default (Section III-C).
+#pragma once
+
+#include "control/qp/solver.hpp"
+
+namespace corniche::preview {
+
+/// Diagonal weights of eq. (8). W_x applies to the state of eq. (13) as is (m r in kg m, m ṙ in
+/// kg m/s, L in kg m²/s); W_u to the local contact wrenches (N, N m). Paper's guidance: zero
+/// angular momentum with a high weight, speed above position, W_u much lower than W_x.
+struct Weights {
+  double position = 1.0;            ///< on m r1, m r2
+  double velocity = 10.0;           ///< on m ṙ1, m ṙ2
+  double angular_momentum = 100.0;  ///< on L1, L2 (reference zero)
+  double force = 1e-5;              ///< on f̃x, f̃y, f̃z of every contact
+  double moment = 1e-4;             ///< on l̃x, l̃y, l̃z of every contact
+};
+
+/// Sizes and gains of a PreviewController (fixed at construction).
+struct Settings {
+  int samples = 20;      ///< K: samples in the preview window
+  double horizon = 3.0;  ///< window length, s (Section V-A: 3 s, 20 points)
+  int max_contacts = 4;  ///< contact slots per sample (wrench variables are 6 per slot)
+  int max_edges = 4;     ///< CoP rows of eq. (11) per contact (polygon edges), ≤ kMaxEdges
+  Weights weights;
+  double replan_period = 0.1;  ///< s, receding-horizon period (replan_due)
+  /// Time constant with which the preferred-axis velocity joins its constant reference, s.
+  double axis_velocity_time_constant = 0.2;
+  /// Shortest time over which the preferred-axis coordinate is brought to the final CoM, s.
+  double axis_settle_time = 1.0;
+  /// A plan whose CoM (w1, w2) leaves its reference by more than this is reported
+  /// ReferenceUnreachable (a CoM reference far outside the support), m.
+  double max_tracking_error = 0.35;
+  qp::Settings qp;  ///< warm start on by default
+};
+
+}  // namespace corniche::preview
