@@ -3,6 +3,7 @@
 add_library(corniche_wholebody
   controller.cpp
   generators.cpp
+  wholebody_controller.cpp
   wholebody_qp.cpp)
 corniche_target_defaults(corniche_wholebody)
 target_include_directories(corniche_wholebody PUBLIC ${PROJECT_SOURCE_DIR})

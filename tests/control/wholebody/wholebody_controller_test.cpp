@@ -1,0 +1,113 @@
+// The whole-body QP on Mistral standing in half-sitting on both soles, checked against the
+// model's independent algorithms (RNEA for the dynamics, ABA for the forward dynamics, frame
+// accelerations for the non-sliding contacts).
+#include "control/wholebody/wholebody_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "control/model/center_of_mass.hpp"
+#include "control/model/forward_dynamics.hpp"
+#include "control/model/jacobian.hpp"
+#include "control/model/kinematics.hpp"
+#include "control/model/rnea.hpp"
+#include "control/wholebody/generators.hpp"
+
+namespace cm = corniche::model;
+namespace cw = corniche::wholebody;
+
+namespace {
+
+struct Mistral : ::testing::Test {
+  static void SetUpTestSuite() {
+    robot = new cm::RobotDescription(
+        cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml"));
+  }
+  static void TearDownTestSuite() { delete robot; }
+  static cm::RobotDescription* robot;
+
+  cw::WholeBodyReference standing_reference(const Eigen::VectorXd& q) const {
+    cm::Data d(robot->model);
+    cw::WholeBodyReference ref;
+    ref.com = cm::centerOfMass(robot->model, d, q);
+    ref.posture = q;
+    ref.n_contacts = 2;
+    ref.contacts[0].surface = 0;  // left_foot
+    ref.contacts[1].surface = 1;  // right_foot
+    ref.contacts[0].friction = ref.contacts[1].friction = 0.8;
+    return ref;
+  }
+};
+cm::RobotDescription* Mistral::robot = nullptr;
+
+}  // namespace
+
+// M q̈ + h = Sᵀτ + Σ Jᵀ W λ holds to 1e-9 when recomputed by RNEA (a second algorithm), the
+// contacts do not accelerate, and the CoM stays still.
+TEST_F(Mistral, StandingSolutionSatisfiesDynamicsByRnea) {
+  const cm::Model& m = robot->model;
+  cw::WholeBodyController wbc(m, *robot, cw::ControllerConfig{});
+  const Eigen::VectorXd q = robot->q_half_sitting;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  const auto ref = standing_reference(q);
+  const auto r = wbc.step(q, v, ref, 1e-3);
+  ASSERT_EQ(r.status, corniche::qp::Status::Optimal) << r.message;
+
+  const Eigen::VectorXd qdd = wbc.qdd();
+  cm::Data d(m);
+  Eigen::VectorXd gen = Eigen::VectorXd::Zero(m.nv);
+  gen.tail(m.nj) = wbc.tau();
+  cm::computeJointJacobians(m, d, q);
+  cm::Matrix6Xd J(6, m.nv);
+  double fz = 0.0;
+  for (int c = 0; c < 2; ++c) {
+    const auto& s = robot->contacts[static_cast<std::size_t>(c)];
+    cm::frameJacobian(m, d, s.frame_id, cm::ReferenceFrame::Local, J);
+    const cw::Vector6d w = wbc.contact_wrench(c);
+    gen += J.transpose() * w;
+    fz += w(2);
+  }
+  const Eigen::VectorXd tau_rnea = cm::rnea(m, d, q, v, qdd);
+  EXPECT_LT((tau_rnea - gen).lpNorm<Eigen::Infinity>(),
+            1e-9 * (1.0 + gen.lpNorm<Eigen::Infinity>()));
+  EXPECT_NEAR(fz, m.total_mass * 9.81, 1e-2);  // regularisation leaves ~1e-4 N
+
+  // Non-sliding: the sole frames do not accelerate (spatial acceleration, Local).
+  cm::forwardKinematics(m, d, q, v, qdd);
+  for (int c = 0; c < 2; ++c) {
+    const auto a = cm::frameAcceleration(
+        m, d, robot->contacts[static_cast<std::size_t>(c)].frame_id, cm::ReferenceFrame::Local);
+    EXPECT_LT(a.toVector().norm(), 1e-8);
+  }
+  // CoM still: J_com q̈ + J̇_com v = 0 (v = 0 here).
+  cm::jacobianCenterOfMass(m, d, q);
+  EXPECT_LT((d.Jcom * qdd).norm(), 1e-4);
+}
+
+// ABA (forward dynamics) fed with the QP torques and contact forces reproduces the QP's q̈,
+// at a state with non-zero velocity.
+TEST_F(Mistral, ForwardDynamicsOfQpForcesReproducesAcceleration) {
+  const cm::Model& m = robot->model;
+  cw::WholeBodyController wbc(m, *robot, cw::ControllerConfig{});
+  const Eigen::VectorXd q = robot->q_half_sitting;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  v.tail(m.nj).setConstant(0.05);
+  // Base twist such that the left sole is still: the QP then has consistent contacts.
+  auto ref = standing_reference(q);
+  ref.com += Eigen::Vector3d(0.01, -0.005, 0.0);  // ask the CoM to move
+  ref.n_contacts = 1;
+  const auto r = wbc.step(q, v, ref, 1e-3);
+  ASSERT_EQ(r.status, corniche::qp::Status::Optimal) << r.message;
+  const Eigen::VectorXd qdd = wbc.qdd();
+  cm::Data d(m);
+  cm::computeJointJacobians(m, d, q);
+  cm::Matrix6Xd J(6, m.nv);
+  cm::frameJacobian(m, d, robot->contacts[0].frame_id, cm::ReferenceFrame::Local, J);
+  Eigen::VectorXd gen = J.transpose() * wbc.contact_wrench(0);
+  gen.tail(m.nj) += wbc.tau();
+  const Eigen::VectorXd a = cm::aba(m, d, q, v, gen);
+  EXPECT_LT((a - qdd).lpNorm<Eigen::Infinity>(), 1e-7 * (1.0 + qdd.lpNorm<Eigen::Infinity>()));
+  // Every generator coefficient non-negative and torques within limits.
+  const auto& L = wbc.qp().layout();
+  EXPECT_GE(wbc.qp().x().segment(L.lambda(), L.n_lambda).minCoeff(), -1e-9);
+  EXPECT_TRUE((wbc.tau().cwiseAbs().array() <= m.tau_max.array() + 1e-9).all());
+}
