@@ -3,6 +3,7 @@
 add_library(corniche_wholebody
   controller.cpp
   generators.cpp
+  posture.cpp
   wholebody_controller.cpp
   wholebody_qp.cpp)
 corniche_target_defaults(corniche_wholebody)
