@@ -15,3 +15,10 @@ add_executable(corniche-qp tools/corniche_qp.cpp)
 corniche_target_defaults(corniche-qp)
 target_link_libraries(corniche-qp PRIVATE corniche_qp)
 
+
+# IPOPT adapter for tests and benchmarks only: the server never links it.
+if(IPOPT_FOUND)
+  add_library(corniche_qp_reference reference/ipopt_reference.cpp)
+  corniche_target_defaults(corniche_qp_reference)
+  target_link_libraries(corniche_qp_reference PUBLIC corniche_qp PRIVATE PkgConfig::IPOPT)
+endif()

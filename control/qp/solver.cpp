@@ -377,10 +377,35 @@ struct Solver::Workspace {
       compute_x();
       int side = 0;
       const int row = most_violated(&side);
-      if (row < 0) return Status::Optimal;
+      if (row < 0) {
+        refine();
+        return Status::Optimal;
+      }
       ++iterations;
       if (!add_violated(row, side)) return Status::PrimalInfeasible;
     }
+  }
+
+  // One step of iterative refinement on the working set: the residual σ(b - a x) of the
+  // active rows, computed in x, is projected back through G. It recovers the digits lost in
+  // x = x_u + L⁻ᵀv when x_u is large (small proximal ε, nearly singular H).
+  void refine() {
+    const int n = dims.n;
+    if (nw == 0) return;
+    for (int k = 0; k < nw; ++k) {
+      const Entry& e = W[k];
+      mustar[k] = e.side * (bound_of(e.row, e.side) - rows.dot(e.row, x.data()));
+    }
+    gram.solve(mustar.data());  // Δμ = -G⁻¹ρ, Δv = M_Wᵀ G⁻¹ρ
+    auto vv = v.head(n);
+    vv.setZero();
+    for (int k = 0; k < nw; ++k) {
+      const int f = rows.first(W[k].row);
+      vv.segment(f, n - f).noalias() += mustar[k] * M.col(W[k].slot).segment(f, n - f);
+      mu[k] -= mustar[k];
+    }
+    L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(vv);
+    x.head(n) += vv;
   }
 
   // Adds the violated row; if it depends on W, moves μ along the null-space direction until an

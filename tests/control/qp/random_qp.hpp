@@ -67,4 +67,28 @@ inline KnownQp random_known_qp(const Dimensions& d, double cond, double active_f
   return k;
 }
 
+/// A feasible QP not built around its optimum: rows and bounds around a random point x0
+/// (some one-sided, some absent), dense random A, A_eq, g.
+inline Problem random_feasible_qp(const Dimensions& d, double cond, std::mt19937& rng) {
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  Problem p(d);
+  p.H = random_spd(d.n, cond, rng);
+  p.g = Eigen::VectorXd::NullaryExpr(d.n, [&] { return 5 * N(rng); });
+  const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(d.n, [&] { return N(rng); });
+  p.A = Eigen::MatrixXd::NullaryExpr(d.n_ineq, d.n, [&] { return N(rng); });
+  p.A_eq = Eigen::MatrixXd::NullaryExpr(d.n_eq, d.n, [&] { return N(rng); });
+  p.b_eq = p.A_eq * x0;
+  const Eigen::VectorXd ax = p.A * x0;
+  for (int i = 0; i < d.n_ineq; ++i) {
+    p.l[i] = U(rng) < 0.3 ? -INFINITY : ax[i] - 0.5 * U(rng);
+    p.u[i] = U(rng) < 0.3 ? INFINITY : ax[i] + 0.5 * U(rng);
+  }
+  for (int i = 0; i < d.n; ++i) {
+    if (U(rng) < 0.5) p.lb[i] = x0[i] - U(rng);
+    if (U(rng) < 0.5) p.ub[i] = x0[i] + U(rng);
+  }
+  return p;
+}
+
 }  // namespace corniche::qp::testing

@@ -106,24 +106,9 @@ TEST(Solver, RandomProblemsMatchTheirConstructedOptimum) {
 TEST(Solver, RandomFeasibleProblemsHaveSmallKktResiduals) {
   // Problems not built around an optimum: feasible by a known interior point x0.
   std::mt19937 rng(11);
-  std::normal_distribution<double> N(0.0, 1.0);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
   for (int trial = 0; trial < 40; ++trial) {
     const Dimensions d{10 + trial % 30, trial % 4, 10 + 2 * (trial % 25)};
-    Problem p(d);
-    p.H = testing::random_spd(d.n, 1e2, rng);
-    p.g = Eigen::VectorXd::NullaryExpr(d.n, [&] { return 10 * N(rng); });
-    const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(d.n, [&] { return N(rng); });
-    p.A = Eigen::MatrixXd::NullaryExpr(d.n_ineq, d.n, [&] { return N(rng); });
-    p.A_eq = Eigen::MatrixXd::NullaryExpr(d.n_eq, d.n, [&] { return N(rng); });
-    p.b_eq = p.A_eq * x0;
-    const Eigen::VectorXd ax = p.A * x0;
-    for (int i = 0; i < d.n_ineq; ++i) {
-      p.l[i] = U(rng) < 0.5 ? -kInf : ax[i] - U(rng);
-      p.u[i] = ax[i] + U(rng);
-    }
-    p.lb = x0.array() - 1.0;
-    p.ub = x0.array() + 1.0;
+    const Problem p = testing::random_feasible_qp(d, 1e2, rng);
     Solver s(d);
     const Result r = s.solve(p);
     ASSERT_EQ(r.status, Status::Optimal) << r.message;
