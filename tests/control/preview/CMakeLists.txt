@@ -1,2 +1,4 @@
 corniche_add_test(NAME preview_controller_test SOURCES controller_test.cpp LIBS corniche_preview
                   LABELS unit TIMEOUT 120)
+corniche_add_test(NAME preview_flywheel_test SOURCES flywheel_test.cpp LIBS corniche_preview
+                  LABELS unit TIMEOUT 60)

@@ -82,5 +82,170 @@ TEST(PreviewController, WalkingPlanSatisfiesConstraintsAndNewtonEuler) {
   }
 }
 
+TEST(PreviewController, SampleIsConsistentWithItsDerivatives) {
+  const Schedule s = schedule_of(testing::walking_stances(4));
+  PreviewController c;
+  const PreviewPlan p = plan_ok(c, s, 0.3, at_rest({0, 0, 0.8}));
+  const double h = 1e-6;
+  for (double t = p.times.front() + 0.01; t < p.times.back() - 0.01; t += 0.037) {
+    const PlanPoint a = p.sample(t - h), b = p.sample(t + h), q = p.sample(t);
+    if (p.sample_index(t - h) != p.sample_index(t + h)) continue;  // across a boundary
+    EXPECT_LT(((b.com - a.com) / (2 * h) - q.com_velocity).norm(), 1e-6);
+    EXPECT_LT(((b.com_velocity - a.com_velocity) / (2 * h) - q.com_acceleration).norm(), 1e-5);
+    EXPECT_LT(
+        ((b.angular_momentum - a.angular_momentum) / (2 * h) - q.angular_momentum_rate).norm(),
+        1e-4);
+    EXPECT_NEAR(q.lz_dot, p.frame.row(2).dot(q.angular_momentum_rate), 1e-9);
+  }
+}
+
+TEST(PreviewController, RotatingTheProblemRotatesTheSolution) {
+  const Eigen::Matrix3d Q =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  std::vector<stance::Stance> st = testing::corniche_stances(2), rotated = st;
+  for (stance::Stance& x : rotated) {
+    for (stance::Contact& k : x.contacts) k.pose.prerotate(Q);
+    x.com = Q * x.com;
+  }
+  const Schedule s = schedule_of(st);
+  Schedule sr = make_schedule(testing::timed(rotated), kMass, Q * Eigen::Vector3d(0, 0, -9.81), {});
+  sr.frame = s.frame * Q.transpose();  // w_i' = Q w_i
+  Settings set;
+  set.max_contacts = 3;
+  PreviewController c(set), cr(set);
+  MeasuredState m = at_rest({0, 0, 0.8}), mr;
+  m.com_velocity = {0.05, -0.02, 0.01};
+  m.angular_momentum = {0.3, -0.2, 0.1};
+  mr.com = Q * m.com, mr.com_velocity = Q * m.com_velocity,
+  mr.angular_momentum = Q * m.angular_momentum;
+  const PreviewPlan p = plan_ok(c, s, 0.5, m), pr = plan_ok(cr, sr, 0.5, mr);
+  ASSERT_EQ(p.num_samples, pr.num_samples);
+  for (int k = 0; k < p.num_samples; ++k) {
+    for (int j = 0; j < p.contact_count[k]; ++j)
+      EXPECT_LT((p.wrench(k, j) - pr.wrench(k, j)).norm(), 1e-5 * (1 + p.wrench(k, j).norm()));
+    const PlanPoint a = p.sample(p.times[k]), b = pr.sample(pr.times[k]);
+    EXPECT_LT((Q * a.com - b.com).norm(), 1e-7);
+    EXPECT_LT((Q * a.angular_momentum - b.angular_momentum).norm(), 1e-5);
+  }
+}
+
+TEST(PreviewController, PickupRaisesNormalForcesByObjectWeight) {
+  std::vector<stance::Stance> st(1);
+  st[0].contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
+  st[0].com = {0, 0, 0.8};
+  st[0].com_given = true;
+  const double m_obj = 2.0, t_pick = 1.0;
+  // Object at CoM height in front: the combined CoM moves forward, not up.
+  const Schedule s = make_schedule(testing::timed(st), kMass, {0, 0, -9.81},
+                                   {{"box", t_pick, m_obj, {0.05, 0.0, 0.8}}});
+  PreviewController c;
+  const MeasuredState m = at_rest({0, 0, 0.8});
+  const PreviewPlan p = plan_ok(c, s, 0.0, m);
+  const int kp = p.sample_index(t_pick);
+  ASSERT_NEAR(p.times[kp], t_pick, 1e-9);  // the pickup is a sample boundary
+  auto normal_sum = [&](int k) {
+    double f = 0;
+    for (int j = 0; j < p.contact_count[k]; ++j) f += p.wrench_world[k * p.max_contacts + j](2);
+    return f;
+  };
+  EXPECT_NEAR(normal_sum(kp) - normal_sum(kp - 1), m_obj * 9.81, 0.05);
+  EXPECT_NEAR(p.mass[kp], kMass + m_obj, 1e-12);
+  EXPECT_NEAR(p.mass[kp - 1], kMass, 1e-12);
+  // The model CoM jumps to the robot + object CoM.
+  const PlanPoint before = p.sample(t_pick - 1e-9), after = p.sample(t_pick);
+  EXPECT_NEAR(after.com.x(), (kMass * before.com.x() + m_obj * 0.05) / (kMass + m_obj), 1e-6);
+  EXPECT_LT(testing::max_constraint_violation(s, p), 1e-6);
+  expect_dynamics_consistent(s, p, m, kMass, 1e-7, 1e-6);
+}
+
+TEST(PreviewController, KnownExternalPushIsCompensatedByContactForces) {
+  std::vector<stance::Stance> st(1);
+  st[0].contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
+  st[0].com = {0, 0, 0.8};
+  st[0].com_given = true;
+  Schedule s = make_schedule(testing::timed(st), kMass, {0, 0, -9.81}, {});
+  ExternalWrench push;
+  push.begin = 0.6;
+  push.end = 1.8;
+  push.point = {0.0, 0.0, 1.1};
+  push.profile = {{0.0, {25.0, 0.0, -10.0}, {0, 0, 0}}};
+  s.external = {push};
+  PreviewController c;
+  const MeasuredState m = at_rest({0, 0, 0.8});
+  const PreviewPlan p = plan_ok(c, s, 0.0, m);
+  EXPECT_LT(testing::max_constraint_violation(s, p), 1e-6);
+  expect_dynamics_consistent(s, p, m, kMass, 1e-7, 1e-6);
+  double max_dev = 0;
+  for (int k = 0; k < p.num_samples; ++k) {
+    const double mid = 0.5 * (p.times[k] + p.times[k + 1]);
+    Eigen::Vector3d F = Eigen::Vector3d::Zero();
+    for (int j = 0; j < p.contact_count[k]; ++j)
+      F += p.wrench_world[k * p.max_contacts + j].head<3>();
+    if (mid > push.begin && mid < push.end) {
+      EXPECT_LT(F.x(), 0.0) << "contacts push back against the push";
+      EXPECT_NEAR(F.z(), kMass * 9.81 + 10.0, 1.0);  // eq. (3) accounts for the known force
+    }
+    max_dev = std::max(max_dev, (p.sample(p.times[k]).com - Eigen::Vector3d(0, 0, 0.8)).norm());
+  }
+  EXPECT_LT(max_dev, 0.03) << "the CoM stays in place under the known push";
+}
+
+TEST(PreviewController, CeilingOnlyStanceIsInfeasible) {
+  std::vector<stance::Stance> st(1);
+  st[0].contacts = {testing::make_contact("left_hand", "ceiling", {0, 0, 2.0},
+                                          -Eigen::Vector3d::UnitZ(), 0.05, 0.05, 0.5)};
+  st[0].com = {0, 0, 1.2};
+  st[0].com_given = true;
+  const Schedule s = schedule_of(st);
+  PreviewController c;
+  PreviewPlan p = c.make_plan();
+  const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 1.2}), p);
+  EXPECT_EQ(r.status, Status::Infeasible) << r.reason;
+  EXPECT_STRNE(r.reason, "");
+  EXPECT_FALSE(p.valid) << "a failed replan leaves the plan untouched";
+}
+
+TEST(PreviewController, FarReferenceIsReportedUnreachable) {
+  std::vector<stance::Stance> st(2);
+  for (auto& x : st) {
+    x.contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
+    x.com_given = true;
+  }
+  st[0].com = {0, 0, 0.8};
+  st[1].com = {3.0, 0, 0.8};  // 3 m ahead of the feet
+  st[1].duration = 1.0;
+  const Schedule s = schedule_of(st);
+  PreviewController c;
+  PreviewPlan p = c.make_plan();
+  const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 0.8}), p);
+  EXPECT_EQ(r.status, Status::ReferenceUnreachable) << r.reason;
+  EXPECT_STRNE(r.reason, "");
+}
+
+TEST(PreviewController, RecedingHorizonReplansFromMeasuredState) {
+  const Schedule s = schedule_of(testing::walking_stances(6));
+  Settings set;
+  set.max_contacts = 2;
+  set.replan_period = 0.1;
+  PreviewController c(set);
+  PreviewPlan p = c.make_plan();
+  EXPECT_TRUE(c.replan_due(0.0));
+  MeasuredState m = at_rest({0, 0, 0.8});
+  double t = 0.0;
+  int iterations_cold = -1;
+  for (int i = 0; i < 30; ++i, t += 0.1) {
+    ASSERT_TRUE(c.replan_due(t));
+    const ReplanResult r = c.replan(s, t, m, p);
+    ASSERT_TRUE(r.ok()) << "t = " << t << ": " << r.reason;
+    if (i == 0) iterations_cold = r.qp_iterations;
+    EXPECT_FALSE(c.replan_due(t + 0.05));
+    EXPECT_LT(testing::max_constraint_violation(s, p), 1e-6);
+    const PlanPoint q = p.sample(t + 0.1);  // the plan is tracked perfectly
+    m = {q.com, q.com_velocity, q.angular_momentum};
+  }
+  EXPECT_GT(iterations_cold, 0);
+  // The walk progressed along its reference.
+  EXPECT_GT(m.com.x(), 0.3);
+}
 }  // namespace
 }  // namespace corniche::preview

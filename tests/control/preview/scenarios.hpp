@@ -77,7 +77,8 @@ inline std::vector<stance::Stance> corniche_stances(int steps) {
     if (l) s.contacts.push_back(on_ridge("left_foot", xl));
     if (r) s.contacts.push_back(on_ridge("right_foot", xr));
     if (h) s.contacts.push_back(hand(xh));
-    s.com = Eigen::Vector3d(0.5 * (xl + xr), 0.05 * h, 0.8);
+    const double x = l && r ? 0.5 * (xl + xr) : (l ? xl : xr);
+    s.com = Eigen::Vector3d(x, 0.05 * h, 0.8);
     s.com_given = true;
     out.push_back(s);
   };
@@ -85,7 +86,7 @@ inline std::vector<stance::Stance> corniche_stances(int steps) {
   stance_of(true, true, true);  // hand made
   for (int i = 0; i < steps; ++i) {
     const bool move_right = i % 2 == 0;
-    stance_of(!move_right, move_right, true);  // release one foot (CoM over the others)
+    stance_of(move_right, !move_right, true);  // release one foot (CoM over the others)
     (move_right ? xr : xl) += 0.3;
     stance_of(true, true, true);  // foot made ahead
   }
