@@ -27,7 +27,9 @@ struct Data {
   std::vector<Motion> a_bias_body;  ///< (nb) body spatial acceleration for a = 0, no gravity
 
   // --- forwardKinematics(q, v, a) ---------------------------------------------------------
-  std::vector<Motion> a_body;  ///< (nb) body spatial acceleration, in the body frame
+  /// (nb) body spatial acceleration, in the body frame. rnea() and generalizedGravity() leave
+  /// here the accelerations offset by -g (gravity as a fictitious base acceleration).
+  std::vector<Motion> a_body;
 
   // --- computeJointJacobians(q) -----------------------------------------------------------
   Matrix6Xd J;  ///< (6 x nv) column k: world twist at the world origin of a unit rate of dof k

@@ -37,9 +37,14 @@ class Reader {
   Eigen::VectorXd vector(const YAML::Node& n, const std::string& key, int min, int max) const {
     if (!n || !n.IsSequence()) fail(key, "expected a list of numbers");
     const int k = static_cast<int>(n.size());
-    if (k < min || k > max)
-      fail(key, "expected " + std::to_string(min) + (min == max ? "" : "-" + std::to_string(max)) +
-                    " numbers, got " + std::to_string(k));
+    if (k < min || k > max) {
+      std::string why = "expected ";
+      why += std::to_string(min);
+      if (min != max) why += " to " + std::to_string(max);
+      why += " numbers, got ";
+      why += std::to_string(k);
+      fail(key, why);
+    }
     Eigen::VectorXd v(k);
     for (int i = 0; i < k; ++i) v(i) = number(n[i], key + "[" + std::to_string(i) + "]");
     return v;
@@ -150,7 +155,11 @@ RobotDescription loadRobotDescription(const std::string& yaml_path,
     if (value < 0.0) r.fail("rotor_inertia." + name, "must be >= 0");
   if (options.apply_rotor_inertia) uo.armature = rotor;
 
-  d.model = loadUrdf(d.urdf_path, uo);
+  try {
+    d.model = loadUrdf(d.urdf_path, uo);
+  } catch (const ModelError& e) {
+    throw RobotDescriptionError(abs + ": " + e.what());
+  }
   const Model& m = d.model;
   auto checkJoint = [&](const std::string& key, const std::string& name) {
     if (m.jointId(name) < 0) r.fail(key + "." + name, "no such actuated joint in the model");

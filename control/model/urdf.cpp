@@ -81,16 +81,16 @@ class Builder {
     auto check = [&](const std::map<std::string, double>& m, const char* what) {
       for (const auto& [name, value] : m) {
         auto j = urdf_->getJoint(name);
-        if (!j) fail(std::string(what) + ": unknown joint '" + name + "'");
-        if (j->type == urdf::Joint::FIXED)
-          fail(std::string(what) + ": joint '" + name + "' is fixed");
-        if (!finite(value)) fail(std::string(what) + ": joint '" + name + "': value is not finite");
+        const std::string key = std::string(what) + "." + name;
+        if (!j) fail(key + ": no such joint in the URDF");
+        if (j->type == urdf::Joint::FIXED) fail(key + ": the joint is fixed");
+        if (!finite(value)) fail(key + ": value is not finite");
       }
     };
     check(opt_.locked_joints, "locked_joints");
-    check(opt_.effort_limits, "effort limit override");
-    check(opt_.velocity_limits, "velocity limit override");
-    check(opt_.armature, "rotor inertia");
+    check(opt_.effort_limits, "torque_limits");
+    check(opt_.velocity_limits, "velocity_limits");
+    check(opt_.armature, "rotor_inertia");
     for (const auto& [name, j] : urdf_->joints_) {
       if (j->mimic && !urdf_->getJoint(j->mimic->joint_name))
         fail("joint '" + name + "' mimics unknown joint '" + j->mimic->joint_name + "'");

@@ -1,0 +1,110 @@
+# JVRC-1 robot description for the tests and for the other engineers' tools. The URDF stays
+# in ../shared (never copied into the repo); paths are relative to this file, which sits at
+# <repo>/tests/control/model/data/, and the shared dir is <repo>/../shared.
+name: jvrc1
+urdf: ../../../../../shared/robots/jvrc1/urdf/jvrc1.urdf
+# package://jvrc_description/... resolves here (its package.xml names jvrc_description).
+package_dirs: [../../../../../shared/robots/jvrc1]
+
+# Contact frames (z = contact normal, environment -> robot). Soles from mc_rtc's rsdf
+# surfaces LeftFootCenter / RightFootCenter; palms approximate (inner face of the hand).
+frames:
+  - {name: LeftSole, parent: L_ANKLE_P_S, xyz: [0.030310, -0.001217, -0.107736]}
+  - {name: RightSole, parent: R_ANKLE_P_S, xyz: [0.030310, -0.001217, -0.107736]}
+  - {name: LeftPalm, parent: l_wrist, xyz: [0.0, -0.03, -0.08], rpy: [-1.5707963, 0.0, 0.0]}
+  - {name: RightPalm, parent: r_wrist, xyz: [0.0, 0.03, -0.08], rpy: [1.5707963, 0.0, 0.0]}
+  - {name: LeftGripper, parent: l_wrist, xyz: [0.0, -0.0085, -0.095], rpy: [3.14, 0.0, 0.0]}
+  - {name: RightGripper, parent: r_wrist, xyz: [0.0, 0.0085, -0.095], rpy: [3.14, 0.0, 0.0]}
+
+contacts:
+  - name: left_foot
+    frame: LeftSole
+    vertices: [[0.1, 0.04], [-0.1, 0.04], [-0.1, -0.04], [0.1, -0.04]]
+    friction: 0.7
+  - name: right_foot
+    frame: RightSole
+    vertices: [[0.1, 0.04], [-0.1, 0.04], [-0.1, -0.04], [0.1, -0.04]]
+    friction: 0.7
+  - name: left_hand
+    frame: LeftPalm
+    vertices: [[0.03, 0.04], [-0.03, 0.04], [-0.03, -0.04], [0.03, -0.04]]
+    friction: 0.6
+  - name: right_hand
+    frame: RightPalm
+    vertices: [[0.03, 0.04], [-0.03, 0.04], [-0.03, -0.04], [0.03, -0.04]]
+    friction: 0.6
+
+end_effectors:
+  left_foot: LeftSole
+  right_foot: RightSole
+  left_hand: LeftPalm
+  right_hand: RightPalm
+  left_gripper: LeftGripper
+  right_gripper: RightGripper
+  head: NECK_P_S
+  torso: WAIST_R_S
+
+# mc_rtc's half-sitting (half_sitting.txt in the shared dir; joints not listed are 0) and
+# default attitude.
+half_sitting:
+  base_position: [0.0, 0.0, 0.8275]
+  base_orientation: [0.0, 0.0, 0.0, 1.0]
+  joints:
+    R_HIP_P: -0.38
+    R_HIP_R: -0.01
+    R_KNEE: 0.72
+    R_ANKLE_R: -0.01
+    R_ANKLE_P: -0.33
+    L_HIP_P: -0.38
+    L_HIP_R: 0.02
+    L_KNEE: 0.72
+    L_ANKLE_R: -0.02
+    L_ANKLE_P: -0.33
+    WAIST_P: 0.13
+    R_SHOULDER_P: -0.052
+    R_SHOULDER_R: -0.17
+    R_ELBOW_P: -0.52
+    L_SHOULDER_P: -0.052
+    L_SHOULDER_R: 0.17
+    L_ELBOW_P: -0.52
+
+gains:
+  default: {kp: 1000.0, kd: 10.0}
+  joints:
+    R_UTHUMB: {kp: 20.0, kd: 0.5}
+    L_UTHUMB: {kp: 20.0, kd: 0.5}
+
+# Reflected rotor inertias from the original JVRC-1 VRML model (kg m^2).
+rotor_inertia:
+  R_HIP_P: 0.1925
+  R_HIP_R: 0.1813
+  R_HIP_Y: 0.1237
+  R_KNEE: 0.1305
+  R_ANKLE_R: 0.0653
+  R_ANKLE_P: 0.1337
+  L_HIP_P: 0.1925
+  L_HIP_R: 0.1813
+  L_HIP_Y: 0.1237
+  L_KNEE: 0.1305
+  L_ANKLE_R: 0.0653
+  L_ANKLE_P: 0.1337
+  WAIST_Y: 0.1221
+  WAIST_P: 0.1813
+  WAIST_R: 0.1054
+  NECK_Y: 0.0567
+  NECK_R: 0.0596
+  NECK_P: 0.0596
+  R_SHOULDER_P: 0.1210
+  R_SHOULDER_R: 0.1210
+  R_SHOULDER_Y: 0.1231
+  R_ELBOW_P: 0.1054
+  R_ELBOW_Y: 0.1240
+  R_WRIST_R: 0.0876
+  R_WRIST_Y: 0.1240
+  L_SHOULDER_P: 0.1210
+  L_SHOULDER_R: 0.1210
+  L_SHOULDER_Y: 0.1231
+  L_ELBOW_P: 0.1054
+  L_ELBOW_Y: 0.1240
+  L_WRIST_R: 0.0876
+  L_WRIST_Y: 0.1240
