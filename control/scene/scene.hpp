@@ -78,7 +78,7 @@ struct RobotInit {
 
 /// One contact of a stance: a robot surface on an environment surface.
 struct Contact {
-  std::string robot_surface;        ///< robot surface name from the robot YAML, e.g. left_sole
+  std::string robot_surface;        ///< robot surface name from the robot YAML, e.g. left_foot
   std::string environment_surface;  ///< a Terrain or Object name
   /// World pose of the robot surface frame when in contact (z = the contact normal pointing
   /// out of the environment surface into the robot). For a contact on an object: the pose

@@ -46,8 +46,8 @@ void expand_walk(const YAML::Node& node, const std::string& file, const std::str
   if (first != "left" && first != "right")
     fail(file, m.path("first"), "expected left or right, got '" + first + "'");
   const std::string surface = m.text_or("surface", "auto");
-  const Foot left{m.text_or("left", "left_sole"), 0.5 * step_width};
-  const Foot right{m.text_or("right", "right_sole"), -0.5 * step_width};
+  const Foot left{m.text_or("left", "left_foot"), 0.5 * step_width};
+  const Foot right{m.text_or("right", "right_foot"), -0.5 * step_width};
   const double com_height = m.number_or("com_height", 0.0);
   if (com_height < 0.0) fail(file, m.path("com_height"), "must be >= 0");
   std::optional<double> duration;

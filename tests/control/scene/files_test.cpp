@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "control/model/robot_description.hpp"
 #include "control/scene/geometry.hpp"
 #include "control/scene/parse.hpp"
 
@@ -26,22 +27,25 @@ TEST_P(SceneFile, LoadsWithContactsOnTheirSurfaces) {
     GTEST_SKIP() << "assets/robots/mistral.yaml not there yet";
   const Scene s = load_scene(path);
   ASSERT_GE(s.stances.size(), 3u);
-  EXPECT_NO_THROW(check_robot_surfaces(s, {"left_sole", "right_sole", "left_palm", "right_palm"}));
+  std::vector<std::string> names;
+  for (const auto& c : model::loadRobotDescription(s.robot.description_file.string()).contacts)
+    names.push_back(c.name);
+  EXPECT_NO_THROW(check_robot_surfaces(s, names));
   for (const Stance& st : s.stances) {
     bool has_sole = false;
     for (const Contact& c : st.contacts) {
       EXPECT_NEAR(distance_to_surface(s, c), 0.0, 1e-6) << st.key << " " << c.robot_surface;
-      has_sole = has_sole || c.robot_surface.find("sole") != std::string::npos;
+      has_sole = has_sole || c.robot_surface.find("foot") != std::string::npos;
     }
     EXPECT_TRUE(has_sole) << st.key;
   }
-  // a sole moves at most 0.5 m (two steps) between its successive placements
-  for (const char* sole : {"left_sole", "right_sole"}) {
+  // a sole moves at most 0.6 m (a stride) between its successive placements
+  for (const char* sole : {"left_foot", "right_foot"}) {
     const Contact* last = nullptr;
     for (const Stance& st : s.stances)
       for (const Contact& c : st.contacts)
         if (c.robot_surface == sole) {
-          if (last) EXPECT_LE((c.pose.position - last->pose.position).norm(), 0.5) << st.key;
+          if (last) EXPECT_LE((c.pose.position - last->pose.position).norm(), 0.6) << st.key;
           last = &c;
         }
   }

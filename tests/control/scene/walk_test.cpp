@@ -24,11 +24,11 @@ stances:
   for (std::size_t i = 0; i < s.stances.size(); ++i)
     EXPECT_EQ(s.stances[i].contacts.size(), i % 2 == 0 ? 2u : 1u) << i;
   // first swing is the right foot: stance 1 keeps only the left sole
-  EXPECT_EQ(s.stances[1].contacts[0].robot_surface, "left_sole");
+  EXPECT_EQ(s.stances[1].contacts[0].robot_surface, "left_foot");
   // stance 2: the right sole has moved 0.2 ahead, at y = -0.1
   const Stance& st2 = s.stances[2];
   for (const Contact& c : st2.contacts) {
-    if (c.robot_surface == "right_sole") {
+    if (c.robot_surface == "right_foot") {
       EXPECT_NEAR(c.pose.position.x(), 0.2, 1e-12);
       EXPECT_NEAR(c.pose.position.y(), -0.1, 1e-12);
     } else {
@@ -43,7 +43,7 @@ stances:
   double last_left = 0.0;
   for (const Stance& st : s.stances)
     for (const Contact& c : st.contacts)
-      if (c.robot_surface == "left_sole") {
+      if (c.robot_surface == "left_foot") {
         EXPECT_LE(c.pose.position.x() - last_left, 2 * 0.22 + 1e-12);
         last_left = c.pose.position.x();
       }
@@ -87,7 +87,7 @@ stances:
       d.stances[0].contacts[0].pose.orientation * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(heading.x(), std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(heading.y(), std::sqrt(0.5), 1e-12);
-  EXPECT_EQ(d.stances[1].contacts[0].robot_surface, "right_sole");  // left swings first
+  EXPECT_EQ(d.stances[1].contacts[0].robot_surface, "right_foot");  // left swings first
 }
 
 TEST(SceneWalk, ConsecutiveWalksDoNotRepeatTheJoiningStance) {

@@ -1,2 +1,3 @@
 corniche_add_test(NAME sim_standing_test SOURCES standing_test.cpp LIBS corniche_sim LABELS unit)
 corniche_add_test(NAME sim_kinematics_test SOURCES kinematics_test.cpp LIBS corniche_sim LABELS unit)
+corniche_add_test(NAME sim_scenes_test SOURCES scenes_test.cpp LIBS corniche_sim LABELS unit)
