@@ -1,0 +1,135 @@
+// Solver on the three problem families, cold and warm, with IPOPT on the same problems in the
+// same binary (ratios side by side). Run:
+//   build/bin/qp_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+// Counters: iters = mean working-set changes per solve; for IPOPT, the largest relative
+// difference of objective and x against Solver over the sequence (checked once at setup).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "bench/control/qp/problems.hpp"
+#include "control/qp/solver.hpp"
+#ifdef CORNICHE_HAVE_IPOPT
+#include "control/qp/reference/ipopt_reference.hpp"
+#endif
+
+namespace corniche::qp::bench {
+namespace {
+
+constexpr int kCycles = 40;
+
+const Sequence& family(const std::string& name) {
+  static std::map<std::string, Sequence> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Sequence s;
+  if (name == "lipm16")
+    s = lipm_walking(kCycles);
+  else if (name == "wholebody60")
+    s = whole_body(36, 8, kCycles);
+  else if (name == "wholebody100")
+    s = whole_body(40, 20, kCycles);
+  else if (name == "preview240")
+    s = multi_contact_preview(2, kCycles);
+  else
+    s = multi_contact_preview(4, kCycles);
+  return cache.emplace(name, std::move(s)).first->second;
+}
+
+// cold: working set reset and everything re-factorised on every solve
+void BM_Cold(benchmark::State& state, const std::string& name) {
+  const Sequence& seq = family(name);
+  Solver solver(seq.problems[0].dimensions());
+  solver.settings().warm_start = false;
+  size_t i = 0;
+  long iters = 0, solves = 0, failures = 0;
+  for (auto _ : state) {
+    const Result r = solver.solve(seq.problems[i], UpdateAll);
+    iters += r.iterations;
+    failures += r.status != Status::Optimal;
+    ++solves;
+    i = (i + 1) % seq.problems.size();
+  }
+  state.counters["iters"] = double(iters) / double(solves);
+  state.counters["failures"] = double(failures);
+}
+
+// warm: consecutive cycles, previous working set, only what the sequence says has changed
+void BM_Warm(benchmark::State& state, const std::string& name) {
+  const Sequence& seq = family(name);
+  Solver solver(seq.problems[0].dimensions());
+  solver.solve(seq.problems.back(), UpdateAll);
+  size_t i = 0;
+  long iters = 0, solves = 0, failures = 0;
+  for (auto _ : state) {
+    const unsigned changed = i == 0 ? UpdateAll : seq.changed;
+    const Result r = solver.solve(seq.problems[i], changed);
+    iters += r.iterations;
+    failures += r.status != Status::Optimal;
+    ++solves;
+    i = (i + 1) % seq.problems.size();
+  }
+  state.counters["iters"] = double(iters) / double(solves);
+  state.counters["failures"] = double(failures);
+}
+
+#ifdef CORNICHE_HAVE_IPOPT
+void BM_Ipopt(benchmark::State& state, const std::string& name) {
+  const Sequence& seq = family(name);
+  reference::IpoptQp ipopt(1e-10);
+  // agreement with Solver over the whole sequence, checked once outside the timing
+  double obj_diff = 0.0, x_diff = 0.0;
+  Solver solver(seq.problems[0].dimensions());
+  for (const Problem& p : seq.problems) {
+    solver.solve(p);
+    const reference::IpoptResult r = ipopt.solve(p);
+    obj_diff = std::max(obj_diff, std::abs(r.objective - objective(p, solver.x())) /
+                                      std::max(1.0, std::abs(r.objective)));
+    x_diff = std::max(x_diff, (r.x - solver.x()).lpNorm<Eigen::Infinity>() /
+                                  std::max(1.0, r.x.lpNorm<Eigen::Infinity>()));
+  }
+  size_t i = 0;
+  long iters = 0, solves = 0, failures = 0;
+  for (auto _ : state) {
+    const reference::IpoptResult r = ipopt.solve(seq.problems[i]);
+    iters += r.iterations;
+    failures += !r.optimal;
+    ++solves;
+    i = (i + 1) % seq.problems.size();
+  }
+  state.counters["iters"] = double(iters) / double(solves);
+  state.counters["failures"] = double(failures);
+  state.counters["obj_rel_diff"] = obj_diff;
+  state.counters["x_rel_diff"] = x_diff;
+}
+#endif
+
+void register_all() {
+  for (const char* name : {"lipm16", "wholebody60", "wholebody100", "preview240", "preview480"}) {
+    const std::string n = name;
+    benchmark::RegisterBenchmark((n + "/corniche_cold").c_str(), BM_Cold, n)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((n + "/corniche_warm").c_str(), BM_Warm, n)
+        ->Unit(benchmark::kMillisecond);
+#ifdef CORNICHE_HAVE_IPOPT
+    benchmark::RegisterBenchmark((n + "/ipopt").c_str(), BM_Ipopt, n)
+        ->Unit(benchmark::kMillisecond);
+#endif
+  }
+}
+
+}  // namespace
+}  // namespace corniche::qp::bench
+
+int main(int argc, char** argv) {
+  corniche::qp::bench::register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
