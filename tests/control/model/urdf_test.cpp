@@ -122,6 +122,34 @@ TEST(Urdf, ErrorsNameTheProblem) {
   EXPECT_THROW(loadUrdf(writeUrdf("override", link("r", 2.0)), bad), ModelError);
 }
 
+TEST(Urdf, UnknownReferencesAreErrors) {
+  expectError(writeUrdf("mimic_unknown",
+                        link("base", 5.0) + link("a") +
+                            joint("j1", "revolute", "base", "a",
+                                  "<mimic joint=\"ghost\" multiplier=\"1\" offset=\"0\"/>")),
+              "mimics unknown joint 'ghost'");
+  const std::string p =
+      writeUrdf("frames", link("base", 5.0) + link("a") + joint("j1", "revolute", "base", "a"));
+  UrdfOptions o;
+  o.extra_frames.push_back({"tool", "nowhere", SE3::Identity()});
+  EXPECT_THROW(loadUrdf(p, o), ModelError);
+  o.extra_frames = {{"a", "base", SE3::Identity()}};  // clashes with a link name
+  EXPECT_THROW(loadUrdf(p, o), ModelError);
+  o.extra_frames = {
+      {"tool", "a", SE3::fromXyzRpy(Eigen::Vector3d(0, 0, -0.1), Eigen::Vector3d::Zero())},
+      {"tip", "tool", SE3::fromXyzRpy(Eigen::Vector3d(0, 0, -0.1), Eigen::Vector3d::Zero())}};
+  const Model m = loadUrdf(p, o);
+  const Frame& tip = m.frames[m.frameId("tip")];
+  EXPECT_EQ(tip.type, Frame::Type::Extra);
+  EXPECT_EQ(tip.body, 1);
+  EXPECT_NEAR(tip.X_body_frame.p.z(), -0.2, 1e-12);
+  UrdfOptions lock;
+  lock.locked_joints["j1"] = 0.2;
+  const Model locked = loadUrdf(p, lock);
+  EXPECT_EQ(locked.nj, 0);
+  EXPECT_NEAR(locked.total_mass, 6.0, 1e-12);
+}
+
 TEST(Urdf, PrismaticAndContinuousJoints) {
   const std::string p = writeUrdf("kinds", link("r", 3.0) + link("a") + link("b") +
                                                joint("slide", "prismatic", "r", "a") +
