@@ -32,13 +32,24 @@ void GramLdl::append() {
   ++size_;
 }
 
-void GramLdl::coefficients(double* c) const {
-  // back substitution Lᵀ c = l
-  for (int i = size_ - 1; i >= 0; --i) {
-    double ci = l_new_[i];
-    for (int j = i + 1; j < size_; ++j) ci -= L_(j, i) * c[j];
-    c[i] = ci;
+namespace {
+// Lᵀ c = c in place with L unit lower and row-major: sweeping rows from the bottom keeps every
+// access contiguous (c_j -= L_ij c_i for j < i once c_i is final).
+void back_substitute(
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& L, int size,
+    double* c) {
+  for (int i = size - 1; i > 0; --i) {
+    const double ci = c[i];
+    if (ci == 0.0) continue;
+    const double* Li = L.row(i).data();
+    for (int j = 0; j < i; ++j) c[j] -= Li[j] * ci;
   }
+}
+}  // namespace
+
+void GramLdl::coefficients(double* c) const {
+  for (int i = 0; i < size_; ++i) c[i] = l_new_[i];
+  back_substitute(L_, size_, c);
 }
 
 void GramLdl::remove(int k) {
@@ -77,11 +88,7 @@ void GramLdl::solve(double* b) const {
     b[i] = bi;
   }
   for (int i = 0; i < size_; ++i) b[i] /= D_[i];
-  for (int i = size_ - 1; i >= 0; --i) {
-    double bi = b[i];
-    for (int j = i + 1; j < size_; ++j) bi -= L_(j, i) * b[j];
-    b[i] = bi;
-  }
+  back_substitute(L_, size_, b);
 }
 
 }  // namespace corniche::qp::detail
