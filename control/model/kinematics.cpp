@@ -9,7 +9,8 @@ namespace {
 SE3 basePlacement(const ConstVectorRef& q) {
   SE3 X;
   X.p = q.head<3>();
-  X.R = Eigen::Quaterniond(q(6), q(3), q(4), q(5)).toRotationMatrix();
+  // Normalised here so that a slightly drifted quaternion still gives a rotation.
+  X.R = Eigen::Quaterniond(q(6), q(3), q(4), q(5)).normalized().toRotationMatrix();
   return X;
 }
 }  // namespace

@@ -3,6 +3,7 @@
 #include "control/model/all_terms.hpp"
 #include "control/model/center_of_mass.hpp"
 #include "control/model/crba.hpp"
+#include "control/model/jacobian.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/rnea.hpp"
 #include "tests/control/model/robots.hpp"
@@ -71,6 +72,23 @@ TEST_P(CentroidalTest, MomentumEqualsSumOverBodies) {
     h += data.X_world_body[i].act(m.bodies[i].inertia * data.v_body[i]);
   const Vector6d expected = h.shiftedTo(data.com).toVector();
   EXPECT_LT((data.hg - expected).norm(), 1e-10 * (1.0 + expected.norm()));
+}
+
+TEST_P(CentroidalTest, AgIsSumOfBodyMomentumMaps) {
+  // A_G = sum_i X*_{G,i} I_i J_i (Local body Jacobians, momenta moved to the CoM).
+  const Model& m = model();
+  Data data(m), ref(m);
+  const Eigen::VectorXd q = randomQ();
+  const Matrix6Xd Ag = computeCentroidalMap(m, data, q);
+  computeJointJacobians(m, ref, q);
+  Matrix6Xd sum = Matrix6Xd::Zero(6, m.nv), J(6, m.nv);
+  SE3 X_G_world;
+  X_G_world.p = -data.com;
+  for (int i = 0; i < ref.nb; ++i) {
+    frameJacobian(m, ref, m.frameId(m.bodies[i].name), ReferenceFrame::Local, J);
+    sum += (X_G_world * ref.X_world_body[i]).forceMatrix() * m.bodies[i].inertia.matrix() * J;
+  }
+  EXPECT_LT((Ag - sum).norm(), 1e-10 * Ag.norm());
 }
 
 TEST_P(CentroidalTest, AgBiasMatchesFiniteDifferences) {

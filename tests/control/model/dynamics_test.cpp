@@ -3,6 +3,7 @@
 
 #include "control/model/crba.hpp"
 #include "control/model/forward_dynamics.hpp"
+#include "control/model/jacobian.hpp"
 #include "control/model/kinematics.hpp"
 #include "control/model/rnea.hpp"
 #include "tests/control/model/robots.hpp"
@@ -33,6 +34,25 @@ TEST_P(DynamicsTest, MassMatrixMatchesRneaColumns) {
     const Eigen::VectorXd col = rnea(m, ref, q, zero, unit(k)) - g;
     EXPECT_LT((M.col(k) - col).norm(), 1e-9 * (1.0 + col.norm())) << "column " << k;
   }
+}
+
+TEST_P(DynamicsTest, MassMatrixIsSumOfBodyJacobianInertias) {
+  // M = sum_i J_i^T I_i J_i with J_i the Local Jacobian of body i's frame: a second route
+  // through the Jacobian code instead of the composite inertias.
+  const Model& m = model();
+  Data data(m), ref(m);
+  const Eigen::VectorXd q = randomQ();
+  const Eigen::MatrixXd M = crba(m, data, q);
+  computeJointJacobians(m, ref, q);
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(m.nv, m.nv);
+  Matrix6Xd J(6, m.nv);
+  for (int i = 0; i < ref.nb; ++i) {
+    frameJacobian(m, ref, m.frameId(m.bodies[i].name), ReferenceFrame::Local, J);
+    sum += J.transpose() * m.bodies[i].inertia.matrix() * J;
+  }
+  for (int i = 1; i < ref.nb; ++i)
+    sum(m.bodies[i].idx_v, m.bodies[i].idx_v) += m.bodies[i].armature;
+  EXPECT_LT((M - sum).norm(), 1e-10 * M.norm());
 }
 
 TEST_P(DynamicsTest, KineticEnergyEqualsSumOverBodies) {
