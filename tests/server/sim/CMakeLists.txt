@@ -1,3 +1,7 @@
 corniche_add_test(NAME sim_standing_test SOURCES standing_test.cpp LIBS corniche_sim LABELS unit)
 corniche_add_test(NAME sim_kinematics_test SOURCES kinematics_test.cpp LIBS corniche_sim LABELS unit)
 corniche_add_test(NAME sim_scenes_test SOURCES scenes_test.cpp LIBS corniche_sim LABELS unit)
+corniche_add_test(NAME sim_dynamics_test SOURCES dynamics_test.cpp LIBS corniche_sim LABELS unit)
+corniche_add_test(NAME sim_objects_test SOURCES objects_test.cpp LIBS corniche_sim LABELS unit)
+corniche_add_test(NAME sim_determinism_test SOURCES determinism_test.cpp LIBS corniche_sim
+  LABELS unit)
