@@ -5,7 +5,9 @@
 #include <fstream>
 
 #include "control/model/center_of_mass.hpp"
+#include "control/model/jacobian.hpp"
 #include "control/model/kinematics.hpp"
+#include "control/model/rnea.hpp"
 #include "tests/control/model/robots.hpp"
 
 namespace corniche::model::test {
@@ -76,6 +78,30 @@ TEST_P(HalfSittingTest, SolesFlatOnTheGroundAndComAboveSupport) {
       }
     EXPECT_NEAR(zmin, 0.0, 1e-6);
   }
+}
+
+TEST_P(HalfSittingTest, StaticTorquesWithinLimits) {
+  // Standing still in half-sitting: g(q) = J_c^T f with f the two sole wrenches. The base rows
+  // fix f (minimum norm); the joint torques that remain must be well inside the limits.
+  const Model& m = model();
+  Data data(m);
+  const Eigen::VectorXd& q = desc_->q_half_sitting;
+  const Eigen::VectorXd g = generalizedGravity(m, data, q);
+  computeJointJacobians(m, data, q);
+  Eigen::MatrixXd Jc(12, m.nv);
+  Matrix6Xd J(6, m.nv);
+  for (int k = 0; k < 2; ++k) {
+    frameJacobian(m, data, desc_->contact(k == 0 ? "left_foot" : "right_foot")->frame_id,
+                  ReferenceFrame::LocalWorldAligned, J);
+    Jc.middleRows(6 * k, 6) = J;
+  }
+  const Eigen::VectorXd f =
+      Jc.leftCols(6).transpose().completeOrthogonalDecomposition().solve(g.head<6>());
+  EXPECT_LT((Jc.leftCols(6).transpose() * f - g.head<6>()).norm(), 1e-8);
+  EXPECT_NEAR(f(2) + f(8), m.total_mass * 9.81, 1e-6);  // the soles carry the weight
+  const Eigen::VectorXd tau = g.tail(m.nj) - Jc.rightCols(m.nj).transpose() * f;
+  for (int j = 0; j < m.nj; ++j)
+    EXPECT_LT(std::abs(tau(j)), 0.5 * m.tau_max(j)) << m.joint_names[j];
 }
 
 TEST(Mistral, MatchesTheDesignCard) {
