@@ -23,3 +23,13 @@ target_include_directories(corniche_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corniche_render
   PUBLIC Eigen3::Eigen
   PRIVATE corniche_render_osmesa corniche_render_egl libjpeg-turbo::turbojpeg assimp::assimp)
+
+# The render thread (renderer + JPEG at a fixed rate).
+add_library(corniche_render_loop STATIC render_loop.cpp)
+corniche_target_defaults(corniche_render_loop)
+target_link_libraries(corniche_render_loop PUBLIC corniche_render Threads::Threads)
+
+# The adapter from robot model, scene and snapshot to a DrawList.
+add_library(corniche_render_scene STATIC scene_drawer.cpp)
+corniche_target_defaults(corniche_render_scene)
+target_link_libraries(corniche_render_scene PUBLIC corniche_render corniche_core corniche_model)
