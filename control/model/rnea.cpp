@@ -1,6 +1,8 @@
 // RNEA in body frames: forward pass for accelerations, backward pass for forces.
 #include "control/model/rnea.hpp"
 
+#include <cassert>
+
 namespace corniche::model {
 
 namespace {
@@ -16,8 +18,10 @@ void backward(const Model& model, Data& data, Eigen::VectorXd& tau) {
 }
 }  // namespace
 
-const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVectorRef& q,
-                            const ConstVectorRef& v, const ConstVectorRef& a) {
+namespace {
+const Eigen::VectorXd& rneaImpl(const Model& model, Data& data, const ConstVectorRef& q,
+                                const ConstVectorRef& v, const ConstVectorRef& a,
+                                const std::vector<Force>* fext) {
   forwardKinematics(model, data, q);
   // Gravity as a fictitious upward acceleration of the base.
   const SE3& X0 = data.X_world_body[0];
@@ -35,11 +39,25 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVectorRef
     }
     data.f_body[i] =
         b.inertia * data.a_body[i] + crossForce(data.v_body[i], b.inertia * data.v_body[i]);
+    if (fext) data.f_body[i] = data.f_body[i] - (*fext)[i];
   }
   backward(model, data, data.tau);
   for (int i = 1; i < data.nb; ++i)
     data.tau(model.bodies[i].idx_v) += model.bodies[i].armature * a(model.bodies[i].idx_v);
   return data.tau;
+}
+}  // namespace
+
+const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVectorRef& q,
+                            const ConstVectorRef& v, const ConstVectorRef& a) {
+  return rneaImpl(model, data, q, v, a, nullptr);
+}
+
+const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVectorRef& q,
+                            const ConstVectorRef& v, const ConstVectorRef& a,
+                            const std::vector<Force>& fext) {
+  assert(static_cast<int>(fext.size()) == data.nb);
+  return rneaImpl(model, data, q, v, a, &fext);
 }
 
 const Eigen::VectorXd& updateNonLinearEffects(const Model& model, Data& data) {

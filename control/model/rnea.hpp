@@ -13,6 +13,12 @@ namespace corniche::model {
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVectorRef& q,
                             const ConstVectorRef& v, const ConstVectorRef& a);
 
+/// Inverse dynamics with external forces: tau = M a + h - sum_i J_i^T fext_i, where fext (nb)
+/// holds the force applied to each body, in its body frame at its origin (Local). data.tau.
+const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVectorRef& q,
+                            const ConstVectorRef& v, const ConstVectorRef& a,
+                            const std::vector<Force>& fext);
+
 /// Bias forces h = C(q, v) v + g(q). Returns data.nle (nv).
 const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const ConstVectorRef& q,
                                         const ConstVectorRef& v);

@@ -89,6 +89,25 @@ TEST_P(DynamicsTest, GravityTorqueOfBaseIsTotalWeight) {
   EXPECT_LT((g.head<3>() + m.total_mass * m.gravity).norm(), 1e-9);
 }
 
+TEST_P(DynamicsTest, ExternalForcesEnterThroughJacobianTranspose) {
+  const Model& m = model();
+  Data data(m), ref(m);
+  const Eigen::VectorXd q = randomQ(), v = randomV(), a = randomV();
+  std::vector<Force> fext(ref.nb);
+  Eigen::VectorXd expected = rnea(m, ref, q, v, a);
+  computeJointJacobians(m, ref, q);
+  Matrix6Xd J(6, m.nv);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  for (int i = 0; i < ref.nb; ++i) {
+    fext[i] =
+        Force{Eigen::Vector3d(u(rng), u(rng), u(rng)), Eigen::Vector3d(u(rng), u(rng), u(rng))};
+    frameJacobian(m, ref, m.frameId(m.bodies[i].name), ReferenceFrame::Local, J);
+    expected -= J.transpose() * fext[i].toVector();
+  }
+  EXPECT_LT((rnea(m, data, q, v, a, fext) - expected).norm(), 1e-9 * expected.norm());
+}
+
 TEST_P(DynamicsTest, RneaInvertsForwardDynamics) {
   const Model& m = model();
   Data data(m), ref(m);
