@@ -114,6 +114,10 @@ struct World::Impl {
     teardown();
     const model::Model& m = robot.model;
     config = std::make_unique<btDefaultCollisionConfiguration>();
+    // a full contact patch in one step for a sole on a plane or a box (not one point per
+    // step accumulated in the manifold), so a foot does not rock when it lands
+    config->setPlaneConvexMultipointIterations();
+    config->setConvexConvexMultipointIterations();
     dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
     solver = std::make_unique<btMultiBodyConstraintSolver>();
