@@ -9,6 +9,8 @@
 #include "control/preview/condense.hpp"
 #include "control/preview/flywheel.hpp"
 #include "control/preview/grid.hpp"
+#include "control/preview/rows.hpp"
+#include "control/preview/static_check.hpp"
 
 namespace corniche::preview {
 namespace {
@@ -38,7 +40,8 @@ struct PreviewController::Workspace {
         grid(s.samples),
         problem(qp_dimensions(s)),
         solver(qp_dimensions(s), s.qp),
-        condensed(s.samples, 6 * s.max_contacts) {
+        condensed(s.samples, 6 * s.max_contacts),
+        statics(s.max_contacts, s.max_edges, s.qp) {
     times.reserve(K + 1);
     knowns.resize(K);
     jump.resize(K);
@@ -78,6 +81,7 @@ struct PreviewController::Workspace {
   qp::Problem problem;
   qp::Solver solver;
   Condensed condensed;
+  StaticCheck statics;
   Eigen::VectorXd U;   // K*nu solution
   Eigen::VectorXd wu;  // nu: W_u of one sample
   bool has_plan = false;
@@ -222,6 +226,7 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   const double v3_const = (r3_final - r0.z()) / (t_arrive - t);
   const double tau3 = std::max(st.axis_velocity_time_constant, 1e-6);
   const double m0 = mass;  // mass of the measured state
+  int last_checked = -1;
   double r3 = r0.z(), v3 = v0.z();
   for (int k = 0; k < K; ++k) {
     const double tk = w.times[k], T = w.times[k + 1] - tk;
@@ -275,6 +280,15 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
       return fail(Status::InvalidInput, "%d contacts at t = %.3f s, controller sized for %d", n, tk,
                   S);
     w.counts[k] = n;
+    // An infeasible stance is reported before any QP (its reference CoM cannot be held).
+    const int phase_index = static_cast<int>(&ph - sch.phases.data());
+    if (st.check_stances && phase_index != last_checked) {
+      last_checked = phase_index;
+      if (!w.statics.holds(sch, ph, mass))
+        return fail(Status::Infeasible,
+                    "%s cannot hold the robot statically at its reference CoM (%.3f, %.3f, %.3f)",
+                    ph.label.c_str(), ph.com.x(), ph.com.y(), ph.com.z());
+    }
     for (int s = 0; s < S; ++s) {
       const int id = s < n ? ph.contacts[s] : -1;
       if (id >= 0 && sch.contacts[id].num_edges > E)
@@ -330,25 +344,7 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
       for (int s = 0; s < w.counts[k]; ++s) {
         const ContactModel& c = sch.contacts[w.slot_ids[k * S + s]];
         const int col = (k * S + s) * 6, row = (k * S + s) * rows_per_slot;
-        const double mu = c.friction;
-        qp.lb(col + 2) = 0.0;  // (9) unilateral normal force, as a bound
-        // (10) |f̃x| ≤ μ f̃z, |f̃y| ≤ μ f̃z
-        for (int a = 0; a < 2; ++a) {
-          for (int sign = 0; sign < 2; ++sign) {
-            const int r = row + 2 * a + sign;
-            qp.A(r, col + a) = sign == 0 ? 1.0 : -1.0;
-            qp.A(r, col + 2) = -mu;
-            qp.u(r) = 0.0;
-          }
-        }
-        // (11) CoP inside the polygon, edge by edge: coeffs · (l̃x, l̃y, f̃z) ≥ 0
-        for (int e = 0; e < c.num_edges; ++e) {
-          const int r = row + 4 + e;
-          qp.A(r, col + 3) = c.cop[e].x();
-          qp.A(r, col + 4) = c.cop[e].y();
-          qp.A(r, col + 2) = c.cop[e].z();
-          qp.l(r) = 0.0;
-        }
+        write_contact_rows(c, col, row, qp.A, qp.l, qp.u, qp.lb);
         // (3) Σ_i w3 · (R_i f̃_i) = F3_k
         qp.A_eq.block<1, 3>(k, col) = (R * c.rotation).row(2);
       }

@@ -148,6 +148,10 @@ Schedule make_schedule(const stance::StanceSequence& seq, double robot_mass,
     Phase ph;
     ph.begin = seq.times[v];
     ph.end = v + 1 < seq.times.size() ? seq.times[v + 1] : inf;
+    ph.com = seq.stances[v].com;
+    ph.label = seq.stances[v].label.empty()
+                   ? "stance " + std::to_string(v)
+                   : "stance " + std::to_string(v) + " (" + seq.stances[v].label + ")";
     for (const stance::Contact& c : seq.stances[v].contacts) {
       if (c.on_object) continue;
       int id = -1;

@@ -28,8 +28,10 @@ struct ContactModel {
 
 /// A time interval with a fixed set of active support contacts.
 struct Phase {
-  double begin = 0.0, end = 0.0;  ///< s; the last phase ends at +inf
-  std::vector<int> contacts;      ///< indices into Schedule::contacts
+  double begin = 0.0, end = 0.0;                  ///< s; the last phase ends at +inf
+  std::vector<int> contacts;                      ///< indices into Schedule::contacts
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< (3) reference CoM of its stance, world
+  std::string label;                              ///< the stance's label or index, for reasons
 };
 
 /// A known wrench on the robot applied at a known world point over [begin, end) (Section II-C).

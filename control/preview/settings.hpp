@@ -28,9 +28,13 @@ struct Settings {
   double axis_velocity_time_constant = 0.2;
   /// Shortest time over which the preferred-axis coordinate is brought to the final CoM, s.
   double axis_settle_time = 1.0;
-  /// A plan whose CoM (w1, w2) leaves its reference by more than this is reported
-  /// ReferenceUnreachable (a CoM reference far outside the support), m.
-  double max_tracking_error = 0.35;
+  /// Check that every stance of the window can hold the robot statically at its reference CoM
+  /// (an infeasible stance is reported Infeasible with the stance named).
+  bool check_stances = true;
+  /// A plan whose CoM (w1, w2) ends the window farther than this from its reference is
+  /// reported ReferenceUnreachable, m. The constant-speed reference of III-C may lead or lag the
+  /// stances by a few decimetres on long sequences: this only catches gross failures.
+  double max_tracking_error = 1.0;
   qp::Settings qp;  ///< warm start on by default
 };
 

@@ -197,15 +197,20 @@ TEST(PreviewController, CeilingOnlyStanceIsInfeasible) {
   st[0].com = {0, 0, 1.2};
   st[0].com_given = true;
   const Schedule s = schedule_of(st);
-  PreviewController c;
-  PreviewPlan p = c.make_plan();
-  const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 1.2}), p);
-  EXPECT_EQ(r.status, Status::Infeasible) << r.reason;
-  EXPECT_STRNE(r.reason, "");
-  EXPECT_FALSE(p.valid) << "a failed replan leaves the plan untouched";
+  for (bool check_stances : {true, false}) {  // caught by the stance check, else by the QP
+    Settings set;
+    set.check_stances = check_stances;
+    PreviewController c(set);
+    PreviewPlan p = c.make_plan();
+    const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 1.2}), p);
+    EXPECT_EQ(r.status, Status::Infeasible) << r.reason;
+    EXPECT_NE(std::string(r.reason).find(check_stances ? "stance 0" : "QP"), std::string::npos)
+        << r.reason;
+    EXPECT_FALSE(p.valid) << "a failed replan leaves the plan untouched";
+  }
 }
 
-TEST(PreviewController, FarReferenceIsReportedUnreachable) {
+TEST(PreviewController, ReferenceFarOutsideTheSupportIsReported) {
   std::vector<stance::Stance> st(2);
   for (auto& x : st) {
     x.contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
@@ -215,11 +220,22 @@ TEST(PreviewController, FarReferenceIsReportedUnreachable) {
   st[1].com = {3.0, 0, 0.8};  // 3 m ahead of the feet
   st[1].duration = 1.0;
   const Schedule s = schedule_of(st);
-  PreviewController c;
-  PreviewPlan p = c.make_plan();
-  const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 0.8}), p);
-  EXPECT_EQ(r.status, Status::ReferenceUnreachable) << r.reason;
-  EXPECT_STRNE(r.reason, "");
+  {
+    PreviewController c;
+    PreviewPlan p = c.make_plan();
+    const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 0.8}), p);
+    EXPECT_EQ(r.status, Status::Infeasible) << r.reason;
+    EXPECT_NE(std::string(r.reason).find("stance 1"), std::string::npos) << r.reason;
+  }
+  {
+    Settings set;
+    set.check_stances = false;
+    PreviewController c(set);
+    PreviewPlan p = c.make_plan();
+    const ReplanResult r = c.replan(s, 0.0, at_rest({0, 0, 0.8}), p);
+    EXPECT_EQ(r.status, Status::ReferenceUnreachable) << r.reason;
+    EXPECT_STRNE(r.reason, "");
+  }
 }
 
 TEST(PreviewController, RecedingHorizonReplansFromMeasuredState) {
