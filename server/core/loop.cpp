@@ -368,8 +368,10 @@ struct Loop::Impl {
     rebase();
     publish();
     std::optional<std::string> why;
-    while (!(why = stop_reason())) {
+    for (;;) {
+      // commands first: one applied at the last tick (a replay's end tick) still counts
       take_commands();
+      if ((why = stop_reason())) break;
       if (!should_step()) {
         if (dirty) publish();
         self.queue_.wait_until(Clock::now() + std::chrono::milliseconds(50));

@@ -84,13 +84,13 @@ class Loop {
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
   CommandQueue queue_;
   SnapshotBuffer snapshots_;
   EventLog events_;
-  std::thread thread_;
   RunResult result_;
   std::atomic<bool> finished_{false};
+  std::unique_ptr<Impl> impl_;  // after the members it uses while being built
+  std::thread thread_;
 };
 
 }  // namespace corniche::core

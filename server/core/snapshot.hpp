@@ -74,6 +74,7 @@ struct ContactWrench {
   std::string environment_surface;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< (3) N
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< (3) N m
+  scene::Pose pose;  ///< measured world pose of the robot surface frame
 };
 
 /// Everything a reader may want about one instant of the simulation. Immutable once published.

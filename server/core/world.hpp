@@ -29,6 +29,13 @@ struct PlantState {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 6, 1> momentum = Eigen::Matrix<double, 6, 1>::Zero();  ///< lin, ang@CoM
+  /// Generalized state in the robot model's convention (control/model/model.hpp), for brains
+  /// built on the model: q_model (nq), v_model (nv). Empty for plants without a model.
+  Eigen::VectorXd q_model, v_model;
+  /// (n_surfaces, layout order) wrench on the robot at each surface, in the surface frame
+  /// [force; moment], and whether the surface touches the environment.
+  std::vector<Eigen::Matrix<double, 6, 1>> surface_wrench;
+  std::vector<bool> surface_in_contact;
 };
 
 /// Joint targets for the plant's PD loop plus feed-forward torques (n_joints each).
@@ -94,6 +101,7 @@ class Brain {
 
 /// A plant and a brain for one robot in one scene.
 struct World {
+  std::shared_ptr<const void> resources;  ///< what plant and brain refer to (destroyed last)
   std::shared_ptr<const scene::Scene> scene;
   std::unique_ptr<Plant> plant;
   std::unique_ptr<Brain> brain;

@@ -1,0 +1,172 @@
+// corniche-server: the simulation with its controllers, served over DDS (and HTTP).
+// See "Command-line contract" in docs/architecture.md; every flag is listed by --help.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <thread>
+
+#include "proto/dds.hpp"
+#include "server/core/journal.hpp"
+#include "server/core/loop.hpp"
+#include "server/core/report.hpp"
+#include "server/core/world_factory.hpp"
+#include "server/dds/bridge.hpp"
+#ifdef CORNICHE_WITH_HTTP
+#include "server/http/viewer.hpp"
+#endif
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) {
+  g_stop = true;
+}
+
+void install_signals() {
+  struct sigaction sa = {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace corniche;
+  CLI::App app{"corniche-server: humanoid multi-contact simulation served over DDS"};
+  std::string robot, scene = "flat", instance = "corniche", clock = "realtime", bind = "127.0.0.1";
+  std::string report, journal, replay, controller = "wholebody", assets = CORNICHE_ASSETS_DIR;
+  std::string web_root = CORNICHE_WEB_DIR;
+  int domain = 0, http = 8080;
+  bool until_done = false, no_joint_states = false;
+  double duration = 0.0, state_rate = 100.0;
+  app.add_option("--robot", robot, "robot description YAML (default: the one the scene names)");
+  app.add_option("--scene", scene, "scene file, or a name under assets/scenes")
+      ->capture_default_str();
+  app.add_option("--instance", instance, "instance name clients address ([A-Za-z0-9_-])")
+      ->capture_default_str();
+  app.add_option("--domain", domain, "DDS domain id")->capture_default_str();
+  app.add_option("--clock", clock, "realtime | fast (as fast as possible) | stepped")
+      ->check(CLI::IsMember({"realtime", "fast", "stepped"}))
+      ->capture_default_str();
+  app.add_option("--http", http,
+                 "HTTP/WebSocket viewer port on --bind; 0 turns HTTP and rendering off")
+      ->capture_default_str();
+  app.add_option("--bind", bind, "HTTP bind address")->capture_default_str();
+  app.add_flag("--until-done", until_done,
+               "run the stance sequence to its end, then exit: 0 if it completed, 1 if not");
+  app.add_option("--report", report, "write the run's figures to this JSON file at exit");
+  app.add_option("--duration", duration, "stop after this many seconds of simulated time");
+  app.add_option("--journal", journal, "write every applied command with its tick to this file");
+  app.add_option("--replay", replay,
+                 "re-apply a journal at its ticks (exit 1 if the final state differs)");
+  app.add_option("--state-rate", state_rate,
+                 "state publication rate, Hz of sim time (<= physics rate)")
+      ->capture_default_str();
+  app.add_option("--controller", controller, "wholebody | hold (hold the initial posture)")
+      ->check(CLI::IsMember({"wholebody", "hold"}))
+      ->capture_default_str();
+  app.add_flag("--no-joint-states", no_joint_states, "do not publish rt/joint_states");
+  app.add_option("--assets", assets, "assets folder (scenes/<name>.yaml)")->capture_default_str();
+  app.add_option("--web-root", web_root, "folder served over HTTP")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  if (!proto::valid_instance_name(instance)) {
+    std::cerr << "corniche-server: --instance '" << instance
+              << "': use 1-64 characters from [A-Za-z0-9_-]\n";
+    return 2;
+  }
+  try {
+    core::LoopConfig cfg;
+    cfg.clock = *core::clock_mode_from_string(clock);
+    cfg.state_rate_hz = state_rate;
+    cfg.duration_s = duration;
+    cfg.until_done = until_done;
+    cfg.journal = journal;
+    std::optional<core::Journal> replayed;
+    if (!replay.empty()) {
+      replayed = core::read_journal(replay);
+      if (!replayed->end_tick) {
+        throw std::runtime_error(replay +
+                                 ": the journal has no end line (the run did not exit cleanly)");
+      }
+      scene = replayed->header.scene;
+      if (!replayed->header.robot.empty()) robot = replayed->header.robot;
+      cfg.end_tick = *replayed->end_tick;
+      cfg.until_done = false;
+      cfg.duration_s = 0.0;
+      // a replay paces like the original only if asked to; it never waits for step requests
+      if (!app.count("--clock") || cfg.clock == core::ClockMode::Stepped) {
+        cfg.clock = core::ClockMode::Fast;
+      }
+    }
+    cfg.robot_file = robot;
+
+    core::WorldSpec spec;
+    spec.robot = robot;
+    spec.brain = controller == "hold" ? core::BrainKind::Hold : core::BrainKind::Wholebody;
+    spec.assets_dir = assets;
+    // the journal names the resolved scene file, so a replay does not depend on the folder
+    core::Loop loop(cfg, core::make_world_factory(spec),
+                    core::resolve_scene(scene, spec.assets_dir));
+    if (replayed) loop.schedule(replayed->entries);
+
+    dds::BridgeOptions bo;
+    bo.instance = instance;
+    bo.domain = static_cast<dds_domainid_t>(domain);
+    bo.joint_states = !no_joint_states;
+    dds::Bridge bridge(bo, loop.snapshots(), loop.commands(), loop.events());
+
+#ifdef CORNICHE_WITH_HTTP
+    std::unique_ptr<http::ViewerService> viewer;
+    if (http != 0) {
+      http::ViewerOptions vo;
+      vo.http.bind_address = bind;
+      vo.http.port = http;
+      vo.http.web_root = web_root;
+      vo.instance = instance;
+      viewer = std::make_unique<http::ViewerService>(vo, loop.snapshots(), loop.commands(),
+                                                     &loop.events(), nullptr);
+      spdlog::info("viewer on http://{}:{}/", bind, viewer->port());
+      // Rendering hook: a render thread would take loop.snapshots().latest(), draw it with
+      // server/render and hand the JPEG to viewer->publish_frame(jpeg, step).
+    }
+#else
+    if (http != 0) spdlog::info("built without HTTP: --http {} ignored", http);
+#endif
+
+    install_signals();
+    spdlog::info("corniche-server '{}' on DDS domain {}: scene {}, clock {}", instance, domain,
+                 scene, clock);
+    loop.start();
+    while (!loop.finished()) {
+      if (g_stop) loop.request_stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const core::RunResult result = loop.wait();
+    spdlog::info("stopped ({}): {} ticks, sim {:.3f} s, realtime factor {:.2f}, hash {}",
+                 result.stop_reason, result.ticks, result.sim_time_s, result.realtime_factor,
+                 result.state_hash);
+    if (!report.empty()) core::write_report(report, result);
+    if (replayed) {
+      if (replayed->state_hash && *replayed->state_hash != result.state_hash) {
+        std::cerr << "corniche-server: replay diverged: final state hash " << result.state_hash
+                  << ", journal " << *replayed->state_hash << "\n";
+        return 1;
+      }
+      std::cout << "replay reproduced the run: " << result.state_hash << "\n";
+    }
+    if (until_done && !result.completed) return 1;
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "corniche-server: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,34 @@
+// Building the server's worlds: a scene file (or a scene name under assets/scenes), the robot
+// description it names (or the --robot override), a Bullet plant and a brain.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "server/core/world.hpp"
+#include "server/sim/world.hpp"
+
+namespace corniche::core {
+
+/// Which brain drives the robot.
+enum class BrainKind {
+  Wholebody,  ///< the closed-loop controller of control/wholebody
+  Hold,       ///< hold the initial posture (no controller)
+};
+
+struct WorldSpec {
+  std::filesystem::path robot;  ///< robot description; empty: the one the scene names
+  BrainKind brain = BrainKind::Wholebody;
+  std::filesystem::path assets_dir;  ///< where `scenes/<name>.yaml` are looked up
+  sim::WorldOptions sim;
+};
+
+/// The scene file for `name_or_file`: an existing file as is, else
+/// `<assets_dir>/scenes/<name>.yaml`; throws std::runtime_error naming both if neither exists.
+std::filesystem::path resolve_scene(const std::string& name_or_file,
+                                    const std::filesystem::path& assets_dir);
+
+/// A factory of worlds for the server (robot descriptions are loaded once per file).
+WorldFactory make_world_factory(WorldSpec spec);
+
+}  // namespace corniche::core
