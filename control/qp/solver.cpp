@@ -56,6 +56,9 @@ struct Solver::Workspace {
         settings(s),
         rows(mx),
         L(Eigen::MatrixXd::Zero(mx.n, mx.n)),
+        H_last(Eigen::MatrixXd::Zero(mx.n, mx.n)),
+        A_last(Eigen::MatrixXd::Zero(mx.n_ineq, mx.n)),
+        Aeq_last(Eigen::MatrixXd::Zero(mx.n_eq, mx.n)),
         M(Eigen::MatrixXd::Zero(mx.n, mx.n + 1)),
         gram(mx.n + 1),
         scratch(Eigen::VectorXd::Zero(mx.n + 1)) {
@@ -81,6 +84,8 @@ struct Solver::Workspace {
 
   // factor of H (+ εI in proximal mode), (n x n) lower
   Eigen::MatrixXd L;
+  // copies of the data last factorised / compressed: an Update flag with identical data is free
+  Eigen::MatrixXd H_last, A_last, Aeq_last;
   bool factor_valid = false;
   bool structure_valid = false;
   bool proximal = false;
@@ -177,9 +182,22 @@ struct Solver::Workspace {
   // ---- factorisation of H -----------------------------------------------------------------
   void load_h(const Problem& p, double shift) {
     const int n = dims.n;
-    auto Lb = L.topLeftCorner(n, n);
-    Lb.triangularView<Eigen::Lower>() = p.H.triangularView<Eigen::Lower>();
-    Lb.diagonal().array() += shift;
+    for (int c = 0; c < n; ++c) L.col(c).segment(c, n - c) = p.H.col(c).segment(c, n - c);
+    L.diagonal().head(n).array() += shift;
+  }
+
+  // True if the lower triangle of H equals the one last factorised.
+  bool same_hessian(const Problem& p) const {
+    const int n = dims.n;
+    for (int c = 0; c < n; ++c)
+      if (!(H_last.col(c).segment(c, n - c).array() == p.H.col(c).segment(c, n - c).array()).all())
+        return false;
+    return true;
+  }
+  bool same_constraints(const Problem& p) const {
+    const Dimensions d = p.dimensions();
+    return (A_last.topLeftCorner(d.n_ineq, d.n).array() == p.A.array()).all() &&
+           (Aeq_last.topLeftCorner(d.n_eq, d.n).array() == p.A_eq.array()).all();
   }
 
   // Returns false (message set) if H is not convex.
@@ -574,9 +592,9 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
   };
 
   const Dimensions d = problem.dimensions();
-  if (d.n != w.dims.n || d.n_eq != w.dims.n_eq || d.n_ineq != w.dims.n_ineq || !w.factor_valid ||
-      !w.structure_valid)
-    changed = UpdateAll;
+  const bool was_valid = w.factor_valid && w.structure_valid && d.n == w.dims.n &&
+                         d.n_eq == w.dims.n_eq && d.n_ineq == w.dims.n_ineq;
+  if (!was_valid) changed = UpdateAll;
   w.iterations = 0;
   if (const char* bad = w.validate(problem, changed)) {
     w.factor_valid = w.structure_valid = w.ws_valid = false;
@@ -590,12 +608,21 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
   w.solved_once = true;
   const int n = d.n;
 
+  // declared changes whose data are in fact identical keep the factor and the working set
+  if ((changed & UpdateConstraints) && was_valid && w.same_constraints(problem))
+    changed &= ~unsigned(UpdateConstraints);
+  if ((changed & UpdateHessian) && was_valid && w.same_hessian(problem))
+    changed &= ~unsigned(UpdateHessian);
   if (changed & UpdateConstraints) {
     w.rows.set_matrices(problem);
+    w.A_last.topLeftCorner(d.n_ineq, n) = problem.A;
+    w.Aeq_last.topLeftCorner(d.n_eq, n) = problem.A_eq;
     w.structure_valid = true;
     w.ws_valid = false;
   }
   if (changed & UpdateHessian) {
+    for (int c = 0; c < n; ++c)
+      w.H_last.col(c).segment(c, n - c) = problem.H.col(c).segment(c, n - c);
     w.ws_valid = false;
     w.factor_valid = false;
     if (!w.factor(problem)) {

@@ -93,6 +93,8 @@ class Solver {
 
   /// Solves `problem` (dims ≤ max). Never allocates, never throws. `changed` may skip work:
   /// pass e.g. UpdateVectors when only g/bounds changed (H, A identical to the last solve).
+  /// H or A flagged as changed but bitwise equal to the last solve's are detected (one
+  /// comparison) and keep the factor and the working set.
   Result solve(const Problem& problem, unsigned changed = UpdateAll);
 
   /// Solution (n of the last problem). After a failure: the last iterate, finite.

@@ -58,16 +58,26 @@ void BM_Cold(benchmark::State& state, const std::string& name) {
   state.counters["failures"] = double(failures);
 }
 
-// warm: consecutive cycles, previous working set, only what the sequence says has changed
-void BM_Warm(benchmark::State& state, const std::string& name) {
-  const Sequence& seq = family(name);
+// How H evolves in a warm sequence: as the family says (constant for LIPM and preview), the
+// same H but flagged UpdateHessian (a caller that always flags it), or a new H every cycle
+// (scaled by 1 + 1e-3 sin t: the preview window's schedule shifted).
+enum class HessianMode { AsFamily, SameButFlagged, New };
+
+// warm: consecutive cycles from the previous working set
+void BM_Warm(benchmark::State& state, const std::string& name, HessianMode mode) {
+  const Sequence& base = family(name);
+  Sequence seq = base;
+  unsigned changed = base.changed;
+  if (mode != HessianMode::AsFamily) changed |= UpdateHessian;
+  if (mode == HessianMode::New)
+    for (size_t t = 0; t < seq.problems.size(); ++t)
+      seq.problems[t].H *= 1.0 + 1e-3 * std::sin(double(t));
   Solver solver(seq.problems[0].dimensions());
   solver.solve(seq.problems.back(), UpdateAll);
   size_t i = 0;
   long iters = 0, solves = 0, failures = 0;
   for (auto _ : state) {
-    const unsigned changed = i == 0 ? UpdateAll : seq.changed;
-    const Result r = solver.solve(seq.problems[i], changed);
+    const Result r = solver.solve(seq.problems[i], i == 0 ? unsigned(UpdateAll) : changed);
     iters += r.iterations;
     failures += r.status != Status::Optimal;
     ++solves;
@@ -113,8 +123,16 @@ void register_all() {
     const std::string n = name;
     benchmark::RegisterBenchmark((n + "/corniche_cold").c_str(), BM_Cold, n)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((n + "/corniche_warm").c_str(), BM_Warm, n)
+    benchmark::RegisterBenchmark((n + "/corniche_warm").c_str(), BM_Warm, n, HessianMode::AsFamily)
         ->Unit(benchmark::kMillisecond);
+    if (family(n).changed != UpdateAll) {
+      benchmark::RegisterBenchmark((n + "/corniche_warm_same_H_flagged").c_str(), BM_Warm, n,
+                                   HessianMode::SameButFlagged)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((n + "/corniche_warm_new_H").c_str(), BM_Warm, n,
+                                   HessianMode::New)
+          ->Unit(benchmark::kMillisecond);
+    }
 #ifdef CORNICHE_HAVE_IPOPT
     benchmark::RegisterBenchmark((n + "/ipopt").c_str(), BM_Ipopt, n)
         ->Unit(benchmark::kMillisecond);
