@@ -1,6 +1,7 @@
 # control/model tests: finite differences, identities between algorithms, Mistral's design.
 corniche_add_test(NAME model_test
   SOURCES
+    allocation_test.cpp
     centroidal_test.cpp
     configuration_test.cpp
     dynamics_test.cpp
