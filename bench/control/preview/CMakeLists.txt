@@ -1,1 +1,5 @@
 corniche_add_bench(NAME preview_bench SOURCES preview_bench.cpp LIBS corniche_preview)
+if(TARGET corniche_qp_reference)
+  target_link_libraries(preview_bench PRIVATE corniche_qp_reference)
+  target_compile_definitions(preview_bench PRIVATE CORNICHE_BENCH_IPOPT)
+endif()

@@ -11,6 +11,9 @@
 
 #include "control/preview/controller.hpp"
 #include "tests/control/preview/scenarios.hpp"
+#ifdef CORNICHE_BENCH_IPOPT
+#include "control/qp/reference/ipopt_reference.hpp"
+#endif
 
 namespace corniche::preview {
 namespace {
@@ -93,6 +96,47 @@ void BM_Replan(benchmark::State& state) {
 
 BENCHMARK(BM_Replan)->ArgName("case")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(
     benchmark::kMillisecond);
+
+#ifdef CORNICHE_BENCH_IPOPT
+// The same receding-horizon problems solved by IPOPT: iteration time = our build + IPOPT solve.
+void BM_ReplanIpopt(benchmark::State& state) {
+  const Case c = make_case(static_cast<int>(state.range(0)));
+  PreviewController ctl(c.settings);
+  PreviewPlan plan = ctl.make_plan();
+  qp::reference::IpoptQp ipopt(1e-8);
+  MeasuredState m;
+  m.com = c.schedule.com_reference.points.front();
+  const double end = c.schedule.final_time + 1.0;
+  std::vector<double> ms;
+  double t = 0.0;
+  int failures = 0;
+  for (auto _ : state) {
+    const ReplanResult r = ctl.replan(c.schedule, t, m, plan);
+    const qp::reference::IpoptResult ref = ipopt.solve(ctl.last_problem());
+    failures += !ref.optimal;
+    const double total = r.build_ms + ref.solve_ms;
+    ms.push_back(total);
+    state.SetIterationTime(total * 1e-3);
+    t += 0.1;
+    if (t > end) t = 0.0;
+    const PlanPoint q = plan.sample(t);
+    m.com = t == 0.0 ? c.schedule.com_reference.points.front() : q.com;
+    m.com_velocity = t == 0.0 ? Eigen::Vector3d::Zero() : q.com_velocity;
+    m.angular_momentum = t == 0.0 ? Eigen::Vector3d::Zero() : q.angular_momentum;
+  }
+  record(state, "ipopt_build_solve", ms, true);
+  state.counters["failures"] = failures;
+}
+
+BENCHMARK(BM_ReplanIpopt)
+    ->ArgName("case")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+#endif
 
 }  // namespace
 }  // namespace corniche::preview
