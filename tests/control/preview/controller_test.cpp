@@ -263,5 +263,50 @@ TEST(PreviewController, RecedingHorizonReplansFromMeasuredState) {
   // The walk progressed along its reference.
   EXPECT_GT(m.com.x(), 0.3);
 }
+TEST(PreviewController, LadderPlansBetterWithTheClimbingDirectionOffTheAxis) {
+  // Section II-B: climbing along gravity, prescribing the vertical force (w3 = up) constrains
+  // the climb; w3 along the ladder normal instead prescribes the transversal sway.
+  const stance::StanceSequence seq = testing::timed(testing::ladder_stances(1));
+  ScheduleOptions gravity_frame, ladder_frame;
+  ladder_frame.preferred_axis = Eigen::Vector3d::UnitX();
+  const Schedule sg = make_schedule(seq, kMass, {0, 0, -9.81}, {}, gravity_frame);
+  const Schedule sl = make_schedule(seq, kMass, {0, 0, -9.81}, {}, ladder_frame);
+  Settings set;
+  set.max_contacts = 4;
+  set.horizon = 4.0;
+  set.samples = 30;
+  // Measured while dropping slightly (a perturbation the climb must absorb).
+  MeasuredState m = at_rest(seq.stances[0].com);
+  m.com_velocity = {0.0, 0.0, -0.1};
+  auto sway_and_climb = [&](const Schedule& s, PreviewPlan& p, ReplanResult& r) {
+    PreviewController c(set);
+    p = c.make_plan();
+    r = c.replan(s, 0.0, m, p);
+    double sway = 0.0, climb = 0.0;
+    if (!r.ok()) return std::make_pair(sway, climb);
+    for (int k = 0; k <= p.num_samples; ++k) {
+      Eigen::Vector3d ref, v;
+      s.com_reference.at(p.times[k], ref, v);
+      const PlanPoint q = p.sample(p.times[k]);
+      sway = std::max(sway, std::abs(q.com.x() - ref.x()));
+      climb = std::max(climb, std::abs(q.com.z() - ref.z()));
+    }
+    return std::make_pair(sway, climb);
+  };
+  PreviewPlan pg, pl;
+  ReplanResult rg, rl;
+  const auto [sway_g, climb_g] = sway_and_climb(sg, pg, rg);
+  const auto [sway_l, climb_l] = sway_and_climb(sl, pl, rl);
+  ASSERT_TRUE(rl.ok()) << rl.reason;
+  EXPECT_LT(testing::max_constraint_violation(sl, pl), 1e-6);
+  expect_dynamics_consistent(sl, pl, m, kMass, 1e-7, 1e-6);
+  EXPECT_LT(climb_l, 0.1) << "the climb follows its reference";
+  std::printf("ladder: gravity frame %s sway %.4f climb %.4f; ladder frame sway %.4f climb %.4f\n",
+              to_string(rg.status), sway_g, climb_g, sway_l, climb_l);
+  // The gravity-aligned frame prescribes the climb (eq. 3 along the climbing direction): it
+  // cannot trade it against the contacts and tracks it worse (or fails).
+  if (rg.ok()) EXPECT_GT(climb_g, 1.5 * climb_l);
+  EXPECT_LT(sway_l, 0.01);
+}
 }  // namespace
 }  // namespace corniche::preview

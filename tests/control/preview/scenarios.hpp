@@ -115,6 +115,46 @@ inline std::vector<stance::Stance> four_contact_stances() {
   return out;
 }
 
+/// A vertical ladder in the plane x = 0.35 with rungs every 0.3 m: feet on rung tops (normal up,
+/// 4 cm deep), hands hooked behind rungs (pulled toward the ladder, normal +x). `cycles` climbs
+/// of one rung (right foot, left foot, right hand, left hand); the CoM rises 0.3 m per cycle.
+inline std::vector<stance::Stance> ladder_stances(int cycles) {
+  auto rung_foot = [](const char* s, double y, double z) {
+    return make_contact(s, "rung", {0.33, y, z}, Eigen::Vector3d::UnitZ(), 0.02, 0.06, 0.7);
+  };
+  auto rung_hand = [](const char* s, double y, double z) {
+    return make_contact(s, "rung", {0.35, y, z}, Eigen::Vector3d::UnitX(), 0.03, 0.03, 0.8);
+  };
+  double zl = 0.0, zr = 0.0, zlh = 1.2, zrh = 1.2;
+  std::vector<stance::Stance> out;
+  auto push = [&](bool lf, bool rf, bool lh, bool rh) {
+    stance::Stance s;
+    if (lf) s.contacts.push_back(rung_foot("left_foot", 0.15, zl));
+    if (rf) s.contacts.push_back(rung_foot("right_foot", -0.15, zr));
+    if (lh) s.contacts.push_back(rung_hand("left_hand", 0.2, zlh));
+    if (rh) s.contacts.push_back(rung_hand("right_hand", -0.2, zrh));
+    s.com = {0.15, 0.0, 0.25 * (zl + zr + zlh + zrh) - 0.05};
+    s.com_given = true;
+    out.push_back(s);
+  };
+  push(true, true, true, true);
+  for (int c = 0; c < cycles; ++c) {
+    push(true, false, true, true);
+    zr += 0.3;
+    push(true, true, true, true);
+    push(false, true, true, true);
+    zl += 0.3;
+    push(true, true, true, true);
+    push(true, true, true, false);
+    zrh += 0.3;
+    push(true, true, true, true);
+    push(true, true, false, true);
+    zlh += 0.3;
+    push(true, true, true, true);
+  }
+  return out;
+}
+
 inline stance::StanceSequence timed(std::vector<stance::Stance> stances) {
   stance::SequenceOptions o;
   return stance::build_sequence(std::move(stances), o);
