@@ -4,9 +4,11 @@ add_library(corniche_wholebody
   controller.cpp
   generators.cpp
   posture.cpp
+  stance_machine.cpp
   wholebody_controller.cpp
   wholebody_qp.cpp)
 corniche_target_defaults(corniche_wholebody)
 target_include_directories(corniche_wholebody PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corniche_wholebody PUBLIC corniche_qp corniche_model corniche_scene
+  corniche_stance corniche_preview
   Eigen3::Eigen)

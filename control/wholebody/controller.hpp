@@ -28,6 +28,9 @@ struct Stance;
 namespace corniche::stance {
 struct StanceSequence;
 }  // namespace corniche::stance
+namespace corniche::preview {
+struct PreviewPlan;
+}  // namespace corniche::preview
 
 namespace corniche::wholebody {
 
@@ -105,6 +108,8 @@ struct Snapshot {
   double lz_dot_preview = 0.0;    ///< the preview's a-posteriori L̇z at time, N·m
   int qp_failures = 0;            ///< whole-body QP failures so far
   int holding_object = -1;        ///< scene object index held, -1 if none
+  /// Latest preview plan (refilled in place by every replan; valid while the controller lives).
+  const preview::PreviewPlan* plan = nullptr;
   /// The timed stance sequence in force (valid until the next command or update), or nullptr.
   const stance::StanceSequence* sequence = nullptr;
 };

@@ -120,8 +120,8 @@ PostureResult generate_posture(const model::RobotDescription& robot,
     }
     // Posture towards the reference, base orientation, CoM target, damping, force spreading.
     p.H.diagonal().head(nv).array() += st.step_weight;
-    p.H.diagonal().tail(nj).array() += st.posture_weight;
-    p.g.tail(nj) -= st.posture_weight * (q_ref.tail(nj) - res.q.tail(nj));
+    p.H.diagonal().segment(6, nj).array() += st.posture_weight;
+    p.g.segment(6, nj) -= st.posture_weight * (q_ref.tail(nj) - res.q.tail(nj));
     {
       const Eigen::Quaterniond qb(res.q(6), res.q(3), res.q(4), res.q(5));
       const Eigen::Quaterniond qr(q_ref(6), q_ref(3), q_ref(4), q_ref(5));

@@ -217,6 +217,11 @@ void WholeBodyController::fill_limits(const Eigen::Ref<const Eigen::VectorXd>& q
   }
 }
 
+void WholeBodyController::update_model(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& v) {
+  model::computeAllTerms(model_, data_, q, v);
+}
+
 qp::Result WholeBodyController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                      const Eigen::Ref<const Eigen::VectorXd>& v,
                                      const WholeBodyReference& ref, double dt) {

@@ -80,6 +80,11 @@ class WholeBodyController {
                   const Eigen::Ref<const Eigen::VectorXd>& v, const WholeBodyReference& ref,
                   double dt);
 
+  /// Runs the model algorithms only (kinematics, dynamics terms) at (q, v), e.g. before the
+  /// first step so that data() holds frame placements.
+  void update_model(const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const Eigen::Ref<const Eigen::VectorXd>& v);
+
   /// (nv) accelerations of the last successful solve.
   Eigen::Ref<const Eigen::VectorXd> qdd() const { return qp_.qdd(); }
   /// (nv − 6) torques of the last successful solve.

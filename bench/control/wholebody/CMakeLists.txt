@@ -1,0 +1,1 @@
+corniche_add_bench(NAME wholebody_bench SOURCES wholebody_bench.cpp LIBS corniche_wholebody)

@@ -1,0 +1,245 @@
+#include "control/wholebody/stance_machine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace corniche::wholebody {
+
+namespace {
+
+model::SE3 to_se3(const Eigen::Isometry3d& X) {
+  return model::SE3{X.linear(), X.translation()};
+}
+
+model::SE3 pose_se3(const Eigen::Matrix<double, 7, 1>& p) {
+  const Eigen::Quaterniond q(p(6), p(3), p(4), p(5));
+  return model::SE3{q.normalized().toRotationMatrix(), p.head<3>()};
+}
+
+}  // namespace
+
+StanceMachine::StanceMachine(const model::RobotDescription& robot, const scene::Scene& scene,
+                             const ControllerConfig& config)
+    : robot_(robot), scene_(scene), config_(config), X_object_contact_(robot.contacts.size()) {}
+
+int StanceMachine::object_index(const std::string& name) const {
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i)
+    if (scene_.objects[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void StanceMachine::start(const stance::StanceSequence& seq,
+                          const std::vector<std::vector<int>>& surfaces, double t) {
+  seq_ = &seq;
+  surfaces_ = &surfaces;
+  s_ = MachineState{};
+  s_.phase_start = t;
+  made_ = false;
+  swing_ready_ = false;
+  held_ = -1;
+  begun_ = false;
+  s_.transition = 0;
+  s_.phase = seq.stances.size() > 1 ? Phase::Support : Phase::Standing;
+  swing_ready_ = false;
+}
+
+model::SE3 StanceMachine::contact_target(const stance::Contact& c, const MeasuredState& m) const {
+  const model::SE3 X = to_se3(c.pose);
+  if (!c.on_object) return X;
+  const int o = object_index(c.environment_surface);
+  if (o < 0 || o >= static_cast<int>(m.object_pose.size())) return X;
+  // Scene poses on objects are given for the object's initial pose: follow the measured one.
+  const scene::Pose& p0 = scene_.objects[static_cast<std::size_t>(o)].pose;
+  const model::SE3 X0{p0.orientation.toRotationMatrix(), p0.position};
+  return pose_se3(m.object_pose[static_cast<std::size_t>(o)]) * X0.inverse() * X;
+}
+
+bool StanceMachine::contact_measured(int surface, const MeasuredState& m) const {
+  return surface >= 0 && surface < static_cast<int>(m.surface_in_contact.size()) &&
+         m.surface_in_contact[static_cast<std::size_t>(surface)];
+}
+
+void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
+  s_.transition = nu;
+  s_.phase_start = t;
+  made_ = false;
+  swing_ready_ = false;
+  const int last = static_cast<int>(seq_->stances.size()) - 1;
+  if (nu >= last) {
+    s_.phase = Phase::Standing;
+    return;
+  }
+  const stance::Transition& tr = seq_->transitions[static_cast<std::size_t>(nu)];
+  if (tr.kind == stance::TransitionKind::Support) {
+    s_.phase = Phase::Support;
+  } else if (tr.move == stance::MoveKind::Release) {
+    s_.phase = Phase::MoveRelease;
+  } else {
+    s_.phase = Phase::MoveSwing;
+    // The swing is recomputed from the link's actual position (Section III-B).
+    const int surface =
+        (*surfaces_)[static_cast<std::size_t>(nu + 1)][static_cast<std::size_t>(tr.moving_contact)];
+    const int f = robot_.contacts[static_cast<std::size_t>(surface)].frame_id;
+    const Eigen::Vector3d p = d.X_world_frame[static_cast<std::size_t>(f)].p;
+    const stance::Contact& c = seq_->stances[static_cast<std::size_t>(nu + 1)]
+                                   .contacts[static_cast<std::size_t>(tr.moving_contact)];
+    if (tr.swing) {
+      swing_ = *tr.swing;
+      swing_.replan(p, std::max(t, swing_.start_time()));
+    } else {
+      swing_ = stance::SwingTrajectory(p, c.position(), c.normal(), t, std::max(tr.end, t + 0.1));
+    }
+    swing_ready_ = true;
+  }
+}
+
+void StanceMachine::advance(double t, const MeasuredState& m, const model::Data& d) {
+  if (seq_ == nullptr || s_.failed || s_.finished) return;
+  const int last = static_cast<int>(seq_->stances.size()) - 1;
+  for (int guard = 0; guard < 4; ++guard) {
+    const int nu = s_.transition;
+    if (nu >= last) {
+      s_.phase = Phase::Standing;
+      s_.finished = t >= seq_->end_time();
+      if (s_.finished) s_.phase = Phase::Done;
+      return;
+    }
+    if (!begun_) {
+      begun_ = true;
+      begin_transition(0, t, d);
+    }
+    const stance::Transition& tr = seq_->transitions[static_cast<std::size_t>(nu)];
+    const bool make = tr.kind == stance::TransitionKind::Move && tr.move == stance::MoveKind::Make;
+    if (make && !swing_ready_) begin_transition(nu, t, d);
+    if (make && !made_) {
+      const int surface = (*surfaces_)[static_cast<std::size_t>(nu + 1)]
+                                      [static_cast<std::size_t>(tr.moving_contact)];
+      // Touching counts once the swing is mostly done (a scuff mid-swing is not a contact).
+      const double late = tr.end - 0.2 * (tr.end - tr.start);
+      if (t >= late && contact_measured(surface, m)) made_ = true;
+      if (t >= tr.end && !made_) {
+        s_.phase = Phase::MoveApproach;
+        if (t > tr.end + config_.machine.contact_timeout) {
+          s_.failed = true;
+          s_.phase = Phase::Failed;
+          s_.failure = "contact '" + robot_.contacts[static_cast<std::size_t>(surface)].name +
+                       "' of stance " + std::to_string(nu + 1) + " not made within " +
+                       std::to_string(config_.machine.contact_timeout) + " s of its time";
+          return;
+        }
+      }
+    }
+    if (t < tr.end || (make && !made_)) return;
+    // Transition complete: grasp bookkeeping (robot ↔ robot + object switch, Section IV).
+    const stance::Stance& next = seq_->stances[static_cast<std::size_t>(nu + 1)];
+    int grasp_object = -1, grasp_count = 0;
+    for (const auto& c : next.contacts)
+      if (c.on_object) {
+        grasp_object = object_index(c.environment_surface);
+        ++grasp_count;
+      }
+    if (held_ < 0 && grasp_object >= 0 && grasp_count >= 2) {
+      held_ = grasp_object;
+      const model::SE3 Xo = pose_se3(m.object_pose[static_cast<std::size_t>(held_)]);
+      for (std::size_t i = 0; i < next.contacts.size(); ++i) {
+        if (!next.contacts[i].on_object) continue;
+        const int s = (*surfaces_)[static_cast<std::size_t>(nu + 1)][i];
+        const int f = robot_.contacts[static_cast<std::size_t>(s)].frame_id;
+        X_object_contact_[static_cast<std::size_t>(s)] =
+            Xo.inverse() * d.X_world_frame[static_cast<std::size_t>(f)];
+      }
+    } else if (held_ >= 0 && grasp_count == 0) {
+      held_ = -1;
+    }
+    begin_transition(nu + 1, t, d);
+  }
+}
+
+void StanceMachine::fill(double t, const MeasuredState& m, const model::Data& d,
+                         WholeBodyReference& ref) {
+  ref.n_contacts = 0;
+  ref.n_targets = 0;
+  ref.has_object = false;
+  if (seq_ == nullptr) return;
+  const int last = static_cast<int>(seq_->stances.size()) - 1;
+  const int nu = std::min(s_.transition, last);
+  const stance::Stance& st = seq_->stances[static_cast<std::size_t>(nu)];
+  const stance::Transition* tr =
+      nu < last ? &seq_->transitions[static_cast<std::size_t>(nu)] : nullptr;
+  const TaskWeights& w = config_.weights;
+
+  auto add_contact = [&](const stance::Contact& c, int surface, double unload) {
+    if (ref.n_contacts >= kMaxContacts) return;
+    ActiveContact& a = ref.contacts[static_cast<std::size_t>(ref.n_contacts++)];
+    a = ActiveContact{};
+    a.surface = surface;
+    a.friction = c.friction;
+    a.unload_weight = unload;
+    if (c.on_object && held_ >= 0) {
+      a.on_object = true;
+      a.X_object_contact = X_object_contact_[static_cast<std::size_t>(surface)];
+      a.normal_force_target = config_.machine.grasp_force;
+      a.normal_force_weight = w.wrist_force;
+    } else if (c.on_object) {
+      // A grasp made before the object is held: press lightly, carry nothing.
+      a.normal_force_target = 0.5 * config_.machine.grasp_force;
+      a.normal_force_weight = w.wrist_force;
+      a.unload_weight = std::max(unload, 1e-3);
+    }
+  };
+
+  for (std::size_t i = 0; i < st.contacts.size(); ++i) {
+    double unload = 0.0;
+    if (tr != nullptr && tr->kind == stance::TransitionKind::Move &&
+        tr->move == stance::MoveKind::Release && tr->moving_contact == static_cast<int>(i)) {
+      // Unload the leaving contact over the second half of the transition.
+      const double frac = (t - tr->start) / std::max(tr->end - tr->start, 1e-6);
+      const double r = std::clamp(2.0 * frac - 1.0, 0.0, 1.0);
+      unload = 1e-3 * r * r;
+    }
+    add_contact(st.contacts[i], (*surfaces_)[static_cast<std::size_t>(nu)][i], unload);
+  }
+  if (tr != nullptr && tr->kind == stance::TransitionKind::Move &&
+      tr->move == stance::MoveKind::Make) {
+    const stance::Contact& c = seq_->stances[static_cast<std::size_t>(nu + 1)]
+                                   .contacts[static_cast<std::size_t>(tr->moving_contact)];
+    const int surface = (*surfaces_)[static_cast<std::size_t>(nu + 1)]
+                                    [static_cast<std::size_t>(tr->moving_contact)];
+    if (made_) {
+      add_contact(c, surface, 0.0);
+    } else if (swing_ready_) {
+      const model::SE3 X = contact_target(c, m);
+      FrameTarget& ft = ref.targets[static_cast<std::size_t>(ref.n_targets++)];
+      ft.frame = robot_.contacts[static_cast<std::size_t>(surface)].frame_id;
+      const Eigen::Vector3d offset = X.p - swing_.target();  // object moved since planning
+      ft.position = swing_.position(t) + offset;
+      ft.velocity = swing_.velocity(t);
+      ft.acceleration = swing_.acceleration(t);
+      if (t > swing_.end_time()) {
+        // Approach: keep pressing slowly along the contact normal until the contact is felt.
+        ft.position -= X.R.col(2) * config_.machine.approach_speed * (t - swing_.end_time());
+        ft.velocity = -X.R.col(2) * config_.machine.approach_speed;
+      }
+      ft.rotation = X.R;
+      ft.position_weight = w.target_position;
+      ft.orientation_weight = w.target_orientation;
+    }
+  }
+  (void)d;
+  if (held_ >= 0 && held_ < static_cast<int>(m.object_pose.size())) {
+    const scene::Object& o = scene_.objects[static_cast<std::size_t>(held_)];
+    ref.has_object = true;
+    HeldObject& h = ref.object;
+    h.mass = o.mass;
+    const Eigen::Vector3d s2 = o.size.cwiseProduct(o.size);
+    h.inertia = (o.mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()))
+                    .asDiagonal();
+    const model::SE3 X = pose_se3(m.object_pose[static_cast<std::size_t>(held_)]);
+    h.position = X.p;
+    h.rotation = X.R;
+    h.velocity = m.object_twist[static_cast<std::size_t>(held_)].head<3>();
+    h.angular_velocity = m.object_twist[static_cast<std::size_t>(held_)].tail<3>();
+  }
+}
+
+}  // namespace corniche::wholebody

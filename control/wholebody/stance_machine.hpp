@@ -1,0 +1,83 @@
+// The stance state machine (Section III-A, IV-A): walks the timed stance sequence, decides
+// which contacts the whole-body QP holds, which link follows its eq. (16) swing, and when a
+// contact counts as made; reports a timeout as a failure.
+//
+// Transition ν (stance ν → ν+1, over [t_ν, t_ν+1]), as control/stance/sequence.hpp defines it:
+// - support: the contacts of stance ν are held while the preview moves the CoM;
+// - release: the contacts of stance ν are held, the leaving one is unloaded over the last part
+//   of the transition, and dropped at t_ν+1;
+// - make: the contacts of stance ν are held, the moving link follows its swing (recomputed from
+//   the link's actual position when the swing starts), then approaches along the contact normal
+//   until the simulator measures the contact; a contact not made `contact_timeout` after t_ν+1
+//   fails the run.
+// Contacts on an object (grasps) become reciprocal contacts of the QP once every grasp contact
+// of the stance is made (the robot + object switch of Section IV).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "control/model/data.hpp"
+#include "control/model/robot_description.hpp"
+#include "control/scene/scene.hpp"
+#include "control/stance/sequence.hpp"
+#include "control/wholebody/config.hpp"
+#include "control/wholebody/controller.hpp"
+#include "control/wholebody/wholebody_controller.hpp"
+
+namespace corniche::wholebody {
+
+/// Where the machine stands after advance().
+struct MachineState {
+  Phase phase = Phase::Standing;
+  int transition = 0;  ///< ν of the transition under way (== stance count − 1 at the end)
+  double phase_start = 0.0;
+  bool failed = false;
+  bool finished = false;  ///< past the last stance time with every contact made
+  std::string failure;
+};
+
+/// Stance/pickup state machine over a timed stance sequence.
+class StanceMachine {
+ public:
+  /// `surfaces[ν][i]` is the robot-description contact index of contact i of stance ν.
+  StanceMachine(const model::RobotDescription& robot, const scene::Scene& scene,
+                const ControllerConfig& config);
+
+  /// Starts at time t (stance 0 held). `seq` and `surfaces` must outlive the machine's use.
+  void start(const stance::StanceSequence& seq, const std::vector<std::vector<int>>& surfaces,
+             double t);
+
+  /// Moves through phases at time t given the measurement and the model data at the measured
+  /// state (frame placements filled). Never allocates.
+  void advance(double t, const MeasuredState& m, const model::Data& d);
+
+  /// Writes the active contacts, contact targets and held-object state into `ref`.
+  void fill(double t, const MeasuredState& m, const model::Data& d, WholeBodyReference& ref);
+
+  const MachineState& state() const { return s_; }
+  /// Index of the scene object held (-1 if none).
+  int held_object() const { return held_; }
+
+ private:
+  void begin_transition(int nu, double t, const model::Data& d);
+  bool contact_measured(int surface, const MeasuredState& m) const;
+  model::SE3 contact_target(const stance::Contact& c, const MeasuredState& m) const;
+  int object_index(const std::string& name) const;
+
+  const model::RobotDescription& robot_;
+  const scene::Scene& scene_;
+  ControllerConfig config_;
+  const stance::StanceSequence* seq_ = nullptr;
+  const std::vector<std::vector<int>>* surfaces_ = nullptr;
+  MachineState s_;
+  stance::SwingTrajectory swing_;
+  bool swing_ready_ = false;
+  bool made_ = false;   ///< the moving contact of a make transition is made
+  bool begun_ = false;  ///< the first transition has been started
+  int held_ = -1;
+  std::vector<model::SE3> X_object_contact_;  ///< per robot surface, fixed at grasp
+};
+
+}  // namespace corniche::wholebody

@@ -1,0 +1,6 @@
+# Closed-loop acceptance in the Bullet simulation (the controllers never include Bullet: these
+# tests link corniche_sim next to corniche_wholebody).
+if(TARGET corniche_sim AND TARGET corniche_wholebody)
+  corniche_add_test(NAME closed_loop_test SOURCES standing_test.cpp
+    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
+endif()
