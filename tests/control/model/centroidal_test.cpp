@@ -124,7 +124,16 @@ TEST_P(CentroidalTest, AllTermsAgreeWithSeparateAlgorithms) {
   EXPECT_LT((all.Ag - computeCentroidalMap(m, d, q)).norm(), 1e-12 * all.Ag.norm());
   EXPECT_LT((all.Jcom - jacobianCenterOfMass(m, d, q)).norm(), 1e-12);
   centerOfMass(m, d, q, v);
-  EXPECT_LT((all.com_acc_bias - d.com_acc_bias).norm(), 1e-12);
+  EXPECT_LT((all.com - d.com).norm(), 1e-12);
+  EXPECT_LT((all.com_vel - d.com_vel).norm(), 1e-10);
+  EXPECT_LT((all.com_acc_bias - d.com_acc_bias).norm(), 1e-10);
+  computeCentroidalMomentumTimeVariation(m, d, q, v);
+  EXPECT_LT((all.hg - d.hg).norm(), 1e-10 * (1.0 + d.hg.norm()));
+  EXPECT_LT((all.dAg_v - d.dAg_v).norm(), 1e-10 * (1.0 + d.dAg_v.norm()));
+  EXPECT_LT((all.J - computeJointJacobians(m, d, q)).norm(), 1e-12);
+  updateFramePlacements(m, d);
+  for (int f = 0; f < d.nf; ++f)
+    EXPECT_LT((all.X_world_frame[f].p - d.X_world_frame[f].p).norm(), 1e-12);
 }
 
 }  // namespace
