@@ -26,8 +26,14 @@ function(corniche_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
     CORNICHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CORNICHE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT "${T_TIMEOUT}")
 endfunction()
 
 # A Google Benchmark executable (run by hand, never by CTest).
