@@ -627,6 +627,8 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
     w.factor_valid = false;
     if (!w.factor(problem)) {
       w.x.head(n).setZero();
+      w.clear_working_set();  // W may hold rows of the previous problem
+      w.ws_valid = false;
       w.write_outputs();
       return finish(Status::NonConvex, w.msg.data());
     }
@@ -641,6 +643,8 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
         w.rows.hi(row) < -w.settings.primal_tolerance) {
       char name[64];
       w.x.head(n).setZero();
+      w.clear_working_set();  // W may hold rows of the previous problem
+      w.ws_valid = false;
       w.write_outputs();
       return finish(Status::PrimalInfeasible,
                     w.say("%s is zero but excludes 0", w.row_name(row, name, sizeof name)));
@@ -663,7 +667,7 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
   if (!w.x.head(n).allFinite()) {  // never hand back garbage
     w.x.head(n).setZero();
     w.ws_valid = false;
-    w.nw = 0;
+    w.clear_working_set();
     if (s == Status::Optimal) s = Status::IterationLimit;
     w.say("numerical breakdown: the iterate became non-finite");
   }

@@ -162,6 +162,24 @@ TEST(Solver, NegativeCurvatureIsNonConvex) {
   EXPECT_TRUE(s.x().allFinite());
 }
 
+TEST(Solver, FailureAfterALargerProblemLeavesNoStaleWorkingSet) {
+  std::mt19937 rng(8);
+  Solver s({40, 10, 60});
+  const testing::KnownQp big = testing::random_known_qp({40, 10, 60}, 10, 0.5, rng);
+  ASSERT_EQ(s.solve(big.problem).status, Status::Optimal);
+  ASSERT_GT(s.active_count(), 0);
+  Problem small({3, 1, 1});
+  small.H = -Eigen::Matrix3d::Identity();
+  EXPECT_EQ(s.solve(small).status, Status::NonConvex);
+  EXPECT_TRUE(s.x().allFinite());
+  EXPECT_TRUE(s.y_eq().allFinite() && s.y_ineq().allFinite() && s.y_bounds().allFinite());
+  small.H.setIdentity();
+  small.l << 1;  // zero row excluding 0
+  EXPECT_EQ(s.solve(small).status, Status::PrimalInfeasible);
+  ASSERT_EQ(s.solve(big.problem).status, Status::Optimal);
+  EXPECT_LT((s.x() - big.x).lpNorm<Eigen::Infinity>(), 1e-8);
+}
+
 TEST(Solver, InvalidInputNamesTheCause) {
   Solver s({2, 0, 1});
   Problem p({2, 0, 1});
