@@ -1,5 +1,6 @@
 #include "server/http/viewer.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -7,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "server/http/command_json.hpp"
+#include "server/core/command_json.hpp"
 #include "server/http/viewer_json.hpp"
 
 namespace corniche::http {
@@ -27,6 +28,7 @@ struct ViewerService::Impl {
   const core::SnapshotBuffer& snapshots;
   core::CommandQueue& commands;
   const core::EventLog* events;
+  std::mutex camera_mutex;
   std::function<void(const CameraRequest&)> camera;
   std::shared_ptr<HttpServer> server;
 
@@ -50,6 +52,16 @@ struct ViewerService::Impl {
        const core::EventLog* e, std::function<void(const CameraRequest&)> cam)
       : options(std::move(o)), snapshots(s), commands(c), events(e), camera(std::move(cam)) {
     if (events) event_cursor = events->next_seq();
+    if (options.scenes.empty()) {
+      namespace fs = std::filesystem;
+      const fs::path dir = options.scenes_dir.empty()
+                               ? options.http.web_root / ".." / "assets" / "scenes"
+                               : options.scenes_dir;
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.path().extension() == ".yaml") options.scenes.push_back(e.path().stem().string());
+      std::sort(options.scenes.begin(), options.scenes.end());
+    }
   }
 
   void error(ClientId client, const json& msg, const std::string& code,
@@ -102,19 +114,33 @@ struct ViewerService::Impl {
     }
   }
 
+  static std::string reply_message(const core::Reply& r) {
+    json j = core::to_json(r);
+    j["type"] = "reply";
+    return j.dump();
+  }
+
   void submit(ClientId client, const json& msg) {
+    // The same JSON form as the journal and the client's --json (server/core/command_json).
     core::Command cmd;
-    cmd.client = "web:" + std::to_string(client);
-    if (auto rejected = command_from_json(msg, cmd)) {
+    try {
+      cmd = core::command_from_json(msg);
+    } catch (const core::CommandJsonError& e) {
+      if (msg.contains("id") && msg["id"].is_number_unsigned())
+        cmd.id = msg["id"].get<std::uint64_t>();
+      const std::string what = e.what();
+      const std::string field = what.substr(0, what.find(':'));
       ++errors;
-      server->send(client, reply_to_json(*rejected).dump());
+      server->send(client,
+                   reply_message(core::reject(cmd, core::ReplyCode::InvalidArgument, field, what)));
       return;
     }
+    cmd.client = "web:" + std::to_string(client);
     ++submitted;
     // The reply comes from the simulation thread (or at once on a field rejection).
     std::weak_ptr<HttpServer> weak = server;
     commands.submit(std::move(cmd), [weak, client](const core::Reply& r) {
-      if (auto s = weak.lock()) s->send(client, reply_to_json(r).dump());
+      if (auto s = weak.lock()) s->send(client, reply_message(r));
     });
   }
 
@@ -143,6 +169,7 @@ struct ViewerService::Impl {
         return error(client, msg, "bad_field", "reset must be true or false");
       r.reset = msg["reset"].get<bool>();
     }
+    std::lock_guard lock(camera_mutex);
     if (camera) camera(r);
   }
 
@@ -222,6 +249,11 @@ ViewerService::~ViewerService() {
 
 int ViewerService::port() const {
   return impl_->server->port();
+}
+
+void ViewerService::set_camera_handler(std::function<void(const CameraRequest&)> camera) {
+  std::lock_guard lock(impl_->camera_mutex);
+  impl_->camera = std::move(camera);
 }
 
 void ViewerService::publish_frame(const std::vector<std::uint8_t>& jpeg, std::uint64_t step) {

@@ -4,6 +4,7 @@
 // browser commands through the same core::CommandQueue (validation and single reply) as DDS.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -33,7 +34,9 @@ struct ViewerOptions {
   HttpOptions http;
   double state_hz = 30.0;             ///< state message rate, Hz
   std::string instance = "corniche";  ///< server instance name, shown by the page
-  std::vector<std::string> scenes;    ///< names offered by the scene selector
+  std::vector<std::string> scenes;    ///< names offered by the scene selector; when empty,
+                                      ///< the *.yaml stems of `scenes_dir`
+  std::filesystem::path scenes_dir;   ///< default: <web_root>/../assets/scenes (repo layout)
 };
 
 /// Counters for tests and benchmarks.
@@ -58,6 +61,8 @@ class ViewerService {
 
   /// The port listened on.
   int port() const;
+  /// Replaces the receiver of camera requests (e.g. a render stream created after the viewer).
+  void set_camera_handler(std::function<void(const CameraRequest&)> camera);
   /// Hands a freshly encoded JPEG of simulation step `step` to every client (never blocks).
   void publish_frame(const std::vector<std::uint8_t>& jpeg, std::uint64_t step);
   /// Number of WebSocket clients connected.

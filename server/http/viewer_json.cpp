@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "server/http/command_json.hpp"
+#include "server/core/command_json.hpp"
 
 namespace corniche::http {
 namespace {
@@ -11,6 +11,11 @@ using nlohmann::json;
 
 json v3(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
+}
+
+json pose_to_json(const scene::Pose& p) {
+  const auto& q = p.orientation;
+  return json{{"position", v3(p.position)}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
 }
 
 template <class T>
@@ -94,7 +99,7 @@ json plan_to_json(const core::PlanView& plan) {
 json stances_to_json(const core::StanceSequenceView& seq) {
   json stances = json::array();
   for (std::size_t i = 0; i < seq.stances.size(); ++i) {
-    json j = stance_to_json(seq.stances[i]);
+    json j = core::to_json(seq.stances[i]);
     j["index"] = i;
     j["status"] = i < seq.status.size() ? status_name(seq.status[i]) : "future";
     stances.push_back(std::move(j));

@@ -16,12 +16,12 @@ std::shared_ptr<const scene::Scene> synthetic_scene() {
   table.name = "table";
   table.kind = scene::TerrainKind::Box;
   table.size = {0.6, 1.0, 0.7};
-  table.pose.position = {0.8, 0.0, 0.35};
+  table.pose.position = {0.5, -0.9, 0.35};
   s->terrain.push_back(table);
   scene::Object box;
   box.name = "box";
   box.size = {0.25, 0.25, 0.25};
-  box.pose.position = {0.7, 0.0, 0.825};
+  box.pose.position = {0.5, -0.8, 0.825};
   s->objects.push_back(box);
   return s;
 }
