@@ -184,7 +184,7 @@ function onStances(msg) {
     for (const c of st.contacts) {
       const line = document.createElement('div');
       line.append(`${c.robot_surface} on ${c.environment_surface} `);
-      const inputs = c.pose.position.map((v) => {
+      const inputs = c.position.map((v) => {
         const inp = document.createElement('input');
         inp.type = 'number'; inp.step = '0.01'; inp.value = v.toFixed(3); inp.disabled = !editable;
         return inp;
@@ -192,7 +192,7 @@ function onStances(msg) {
       const move = () => command('move_contact', {
         stance_index: st.index, robot_surface: c.robot_surface,
         environment_surface: c.environment_surface,
-        pose: { position: inputs.map((i) => Number(i.value)), orientation: c.pose.orientation },
+        pose: { position: inputs.map((i) => Number(i.value)), orientation: c.orientation },
       });
       inputs.forEach((i) => i.addEventListener('change', move));
       line.append(...inputs);
