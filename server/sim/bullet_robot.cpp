@@ -128,6 +128,7 @@ BulletRobot::BulletRobot(const model::Model& model, ShapeStore& shapes,
       if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) continue;
       limits_.push_back(
           std::make_unique<btMultiBodyJointLimitConstraint>(mb_.get(), b - 1, l.lower, l.upper));
+      limit_joint_.push_back(b - 1);
     }
 }
 
@@ -141,10 +142,28 @@ void BulletRobot::add_to(btMultiBodyDynamicsWorld& world) {
     world.addCollisionObject(colliders_[b].get(), real ? kRobotGroup : 0, real ? mask : 0);
   }
   for (auto& l : limits_) world.addMultiBodyConstraint(l.get());
+  limit_in_world_.assign(limits_.size(), 1);
+}
+
+void BulletRobot::update_limits(btMultiBodyDynamicsWorld& world, double margin) {
+  for (std::size_t k = 0; k < limits_.size(); ++k) {
+    const int j = limit_joint_[k];
+    const auto& l = model_.bodies[j + 1].limits;
+    const double q = mb_->getJointPos(j);
+    const double reach = margin + std::abs(mb_->getJointVel(j)) * 0.01;
+    const char near = q < l.lower + reach || q > l.upper - reach;
+    if (near == limit_in_world_[k]) continue;
+    if (near)
+      world.addMultiBodyConstraint(limits_[k].get());
+    else
+      world.removeMultiBodyConstraint(limits_[k].get());
+    limit_in_world_[k] = near;
+  }
 }
 
 void BulletRobot::remove_from(btMultiBodyDynamicsWorld& world) {
-  for (auto& l : limits_) world.removeMultiBodyConstraint(l.get());
+  for (std::size_t k = 0; k < limits_.size(); ++k)
+    if (limit_in_world_[k]) world.removeMultiBodyConstraint(limits_[k].get());
   for (auto& c : colliders_) world.removeCollisionObject(c.get());
   world.removeMultiBody(mb_.get());
 }

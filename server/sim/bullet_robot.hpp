@@ -47,6 +47,9 @@ class BulletRobot {
   void add_to(btMultiBodyDynamicsWorld& world);
   /// Removes everything added by add_to().
   void remove_from(btMultiBodyDynamicsWorld& world);
+  /// Keeps in `world` only the joint-limit constraints of joints within `margin` (rad or m)
+  /// of a limit: Bullet solves every row it is given, and far limits cost a third of a step.
+  void update_limits(btMultiBodyDynamicsWorld& world, double margin);
 
   /// Sets Bullet's state from q (nq) and v (nv) in the model's convention, and updates the
   /// link transforms and collider poses.
@@ -71,6 +74,8 @@ class BulletRobot {
   std::unique_ptr<btMultiBody> mb_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
+  std::vector<int> limit_joint_;      // joint index of each limit constraint
+  std::vector<char> limit_in_world_;  // whether it is currently in the world
   std::vector<Eigen::Isometry3d> X_body_com_;
   mutable btAlignedObjectArray<btQuaternion> scratch_q_;
   mutable btAlignedObjectArray<btVector3> scratch_p_;

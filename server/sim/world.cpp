@@ -129,7 +129,13 @@ struct World::Impl {
     info.m_erp2 = opt.contact_erp;
     info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_WARMSTARTING;
     info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
-    world->getDispatchInfo().m_deterministicOverlappingPairs = true;
+    // stop iterating once the impulses have converged (warm-started contacts at rest take a
+    // few iterations; contact changes use up to solver_iterations)
+    info.m_leastSquaresResidualThreshold = opt.solver_residual;
+    // Bullet's m_deterministicOverlappingPairs sorts a copy of the pairs every step (one
+    // allocation per step); the pair order is already reproducible here because the world
+    // is always built in the same order and run on one thread (sim_determinism_test).
+    world->getDispatchInfo().m_deterministicOverlappingPairs = false;
 
     shapes = std::make_unique<ShapeStore>();
     RobotBuildOptions ro;
@@ -195,6 +201,7 @@ struct World::Impl {
   }
 
   void step() {
+    bt_robot->update_limits(*world, 0.05);
     actuate();
     world->stepSimulation(opt.dt, 0, opt.dt);
     ++steps;

@@ -29,7 +29,8 @@ enum class JointMode {
 /// Fixed options of a World.
 struct WorldOptions {
   double dt = 1e-3;                ///< physics step, s
-  int solver_iterations = 30;      ///< sequential-impulse iterations per step
+  int solver_iterations = 30;      ///< sequential-impulse iterations per step (at most)
+  double solver_residual = 1e-10;  ///< stop early once the squared impulse change is below
   bool self_collision = false;     ///< collide non-adjacent robot links
   bool joint_limits = true;        ///< Bullet joint-limit constraints on bounded joints
   double contact_threshold = 1.0;  ///< N: a surface is "in contact" above this normal force

@@ -118,6 +118,8 @@ struct BadCase {
   std::string reason;  // expected substring of the reason
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
 class SceneParseRejects : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(SceneParseRejects, NamesFileKeyAndReason) {
