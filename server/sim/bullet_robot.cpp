@@ -1,6 +1,7 @@
 #include "server/sim/bullet_robot.hpp"
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <LinearMath/btAabbUtil2.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -95,6 +96,7 @@ BulletRobot::BulletRobot(const model::Model& model, ShapeStore& shapes,
   mb_->setUseGyroTerm(true);
   mb_->setCanSleep(false);
   mb_->setHasSelfCollision(options.self_collision);
+  excluded_.assign(static_cast<std::size_t>(nb) * nb, 1);
 
   // A collider on every body (Bullet ignores motors of links without one); bodies without
   // collision geometry get a tiny sphere that collides with nothing.
@@ -166,6 +168,30 @@ void BulletRobot::remove_from(btMultiBodyDynamicsWorld& world) {
     if (limit_in_world_[k]) world.removeMultiBodyConstraint(limits_[k].get());
   for (auto& c : colliders_) world.removeCollisionObject(c.get());
   world.removeMultiBody(mb_.get());
+}
+
+void BulletRobot::exclude_self_collisions(const Eigen::VectorXd& q) {
+  const int nb = static_cast<int>(colliders_.size());
+  excluded_.assign(static_cast<std::size_t>(nb) * nb, 0);
+  auto depth_apart = [&](int a, int b) {
+    // number of joints between a and b if one is an ancestor of the other within 2, else 3
+    for (int k = 0, x = a; k <= 2 && x >= 0; ++k, x = model_.bodies[x].parent)
+      if (x == b) return k;
+    for (int k = 0, x = b; k <= 2 && x >= 0; ++k, x = model_.bodies[x].parent)
+      if (x == a) return k;
+    const int pa = model_.bodies[a].parent, pb = model_.bodies[b].parent;
+    return (pa >= 0 && pa == pb) ? 2 : 3;  // siblings
+  };
+  set_state(q, Eigen::VectorXd::Zero(model_.nv));
+  for (int a = 0; a < nb; ++a)
+    for (int b = 0; b < nb; ++b) {
+      btVector3 amin, amax, bmin, bmax;
+      colliders_[a]->getCollisionShape()->getAabb(colliders_[a]->getWorldTransform(), amin, amax);
+      colliders_[b]->getCollisionShape()->getAabb(colliders_[b]->getWorldTransform(), bmin, bmax);
+      const btVector3 pad(0.005, 0.005, 0.005);
+      const bool overlap = TestAabbAgainstAabb2(amin - pad, amax + pad, bmin - pad, bmax + pad);
+      excluded_[a * nb + b] = a == b || depth_apart(a, b) <= 2 || overlap;
+    }
 }
 
 int BulletRobot::body_of(const btCollisionObject* obj) const {

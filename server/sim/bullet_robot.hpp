@@ -63,6 +63,12 @@ class BulletRobot {
   const btMultiBody& multibody() const { return *mb_; }
   /// The collider of body i (body 0 is the base), never null.
   btMultiBodyLinkCollider* collider(int i) const { return colliders_[i].get(); }
+  /// With self-collision on: excludes the pairs of bodies at most two joints apart and the
+  /// pairs whose colliders' boxes already overlap in configuration q (nq) (a robot's links
+  /// overlap by design at the joints). Call before stepping.
+  void exclude_self_collisions(const Eigen::VectorXd& q);
+  /// Whether robot bodies a and b may collide with each other.
+  bool may_collide(int a, int b) const { return !excluded_[a * colliders_.size() + b]; }
   /// Body index of a collision object, or -1 if it is not one of this robot's colliders.
   int body_of(const btCollisionObject* obj) const;
   /// Placement of the Bullet (COM, principal) frame in our body frame, per body.
@@ -77,6 +83,7 @@ class BulletRobot {
   std::vector<int> limit_joint_;      // joint index of each limit constraint
   std::vector<char> limit_in_world_;  // whether it is currently in the world
   std::vector<Eigen::Isometry3d> X_body_com_;
+  std::vector<char> excluded_;  // (nb x nb) self-collision pairs filtered out
   mutable btAlignedObjectArray<btQuaternion> scratch_q_;
   mutable btAlignedObjectArray<btVector3> scratch_p_;
   bool self_collision_ = false;

@@ -28,6 +28,19 @@ Eigen::Isometry3d iso(const model::SE3& X) {
   return out;
 }
 
+// The usual group/mask test, then the robot's own table of excluded self-collision pairs.
+struct SelfCollisionFilter : btOverlapFilterCallback {
+  const BulletRobot* robot = nullptr;
+  bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override {
+    const bool groups = (p0->m_collisionFilterGroup & p1->m_collisionFilterMask) != 0 &&
+                        (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) != 0;
+    if (!groups || robot == nullptr) return groups;
+    const int a = robot->body_of(static_cast<const btCollisionObject*>(p0->m_clientObject));
+    const int b = robot->body_of(static_cast<const btCollisionObject*>(p1->m_clientObject));
+    return a < 0 || b < 0 || robot->may_collide(a, b);
+  }
+};
+
 }  // namespace
 
 struct World::Impl {
@@ -45,6 +58,7 @@ struct World::Impl {
   std::unique_ptr<ShapeStore> shapes;
   std::unique_ptr<BulletRobot> bt_robot;
   std::unique_ptr<Environment> env;
+  SelfCollisionFilter self_filter;
 
   // commands
   JointMode mode = JointMode::PositionPd;
@@ -145,6 +159,11 @@ struct World::Impl {
     // robot colliders carrying a contact surface get its friction (min() with the terrain's)
     for (std::size_t s = 0; s < mounts.size(); ++s)
       bt_robot->collider(mounts[s].body)->setFriction(robot.contacts[s].friction);
+    if (opt.self_collision) {
+      bt_robot->exclude_self_collisions(q0);
+      self_filter.robot = bt_robot.get();
+      world->getPairCache()->setOverlapFilterCallback(&self_filter);
+    }
     bt_robot->add_to(*world);
     env = std::make_unique<Environment>(scene, *shapes);
     env->add_to(*world);

@@ -104,5 +104,15 @@ TEST(SimStanding, ContactForcesCarryTheWeightWithCopInsideTheFeet) {
   EXPECT_LT(std::abs(cop.x() - 0.02), 0.12);
 }
 
+TEST(SimStanding, SelfCollisionOnStillStands) {
+  // non-adjacent links collide with each other; half-sitting has no such overlap
+  WorldOptions o;
+  o.self_collision = true;
+  World w(mistral(), flat_floor(), o);
+  w.set_feedforward(static_torques(mistral(), w.initial_q()));
+  for (int k = 0; k < 1000; ++k) w.step();
+  EXPECT_LT((w.q().head<3>() - w.initial_q().head<3>()).norm(), 1e-3);
+}
+
 }  // namespace
 }  // namespace corniche::sim
