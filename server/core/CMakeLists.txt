@@ -29,8 +29,8 @@ if(TARGET corniche_sim AND TARGET corniche_wholebody)
     target_compile_definitions(corniche-server PRIVATE
       CORNICHE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
       CORNICHE_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
-    if(TARGET corniche_http)
-      target_link_libraries(corniche-server PRIVATE corniche_http)
+    if(TARGET corniche_http_render)
+      target_link_libraries(corniche-server PRIVATE corniche_http_render)
       target_compile_definitions(corniche-server PRIVATE CORNICHE_WITH_HTTP)
     endif()
   endif()

@@ -17,6 +17,7 @@
 #include "server/core/world_factory.hpp"
 #include "server/dds/bridge.hpp"
 #ifdef CORNICHE_WITH_HTTP
+#include "server/http/render_stream.hpp"
 #include "server/http/viewer.hpp"
 #endif
 
@@ -126,6 +127,7 @@ int main(int argc, char** argv) {
 
 #ifdef CORNICHE_WITH_HTTP
     std::unique_ptr<http::ViewerService> viewer;
+    std::unique_ptr<http::RenderStream> frames;  // declared after the viewer: stops first
     if (http != 0) {
       http::ViewerOptions vo;
       vo.http.bind_address = bind;
@@ -135,8 +137,7 @@ int main(int argc, char** argv) {
       viewer = std::make_unique<http::ViewerService>(vo, loop.snapshots(), loop.commands(),
                                                      &loop.events(), nullptr);
       spdlog::info("viewer on http://{}:{}/", bind, viewer->port());
-      // Rendering hook: a render thread would take loop.snapshots().latest(), draw it with
-      // server/render and hand the JPEG to viewer->publish_frame(jpeg, step).
+      frames = http::try_start_render_stream(loop.snapshots(), *viewer);
     }
 #else
     if (http != 0) spdlog::info("built without HTTP: --http {} ignored", http);
