@@ -47,6 +47,10 @@ struct PreviewController::Workspace {
     jump.resize(K);
     slot_ids.assign(K * S, -1);
     previous_ids.assign(K * S, -2);
+    solved_ids.assign(K * S, -2);
+    solved_times.assign(K + 1, 0.0);
+    old_rows.assign(K * S * (4 + E), qp::RowState::Inactive);
+    old_bounds.assign(6 * K * S, qp::RowState::Inactive);
     counts.resize(K);
     A.resize(K);
     B.assign(K, Eigen::MatrixXd::Zero(6, nu));
@@ -66,11 +70,18 @@ struct PreviewController::Workspace {
   Settings settings;
   int K, S, E, nu;
   GridWorkspace grid;
-  std::vector<double> times;           // K+1
-  std::vector<SampleKnowns> knowns;    // K
-  std::vector<Vector6d> jump;          // K: state jump at t_k (mass change)
-  std::vector<int> slot_ids;           // K*S: contact of each slot, −1 if unused
-  std::vector<int> previous_ids;       // K*S: of the previous replan (constraint rows reuse)
+  std::vector<double> times;         // K+1
+  std::vector<SampleKnowns> knowns;  // K
+  std::vector<Vector6d> jump;        // K: state jump at t_k (mass change)
+  std::vector<int> slot_ids;         // K*S: contact of each slot, −1 if unused
+  std::vector<int> previous_ids;     // K*S: of the previous replan (constraint rows reuse)
+  // The last successful solve's slots and grid, to carry its working set over by time.
+  std::vector<int> solved_ids;       // K*S
+  std::vector<double> solved_times;  // K+1
+  std::vector<qp::RowState> old_rows, old_bounds;
+  bool has_solution = false;
+
+  void shift_working_set();
   std::vector<int> counts;             // K
   std::vector<Matrix6d> A;             // K
   std::vector<Eigen::MatrixXd> B;      // K, 6 x nu
@@ -107,6 +118,35 @@ bool PreviewController::replan_due(double t) const {
 }
 PreviewPlan PreviewController::make_plan() const {
   return PreviewPlan(w_->K, w_->S);
+}
+
+// The window moved since the last solve: sample k of the new grid is matched with the old
+// sample containing its midpoint, and each contact's rows and bounds take the state they had
+// there (same contact, any slot); rows of contacts that were not active start inactive.
+void PreviewController::Workspace::shift_working_set() {
+  const int rows = 4 + E;
+  for (std::size_t i = 0; i < old_rows.size(); ++i)
+    old_rows[i] = solver.ineq_state(static_cast<int>(i));
+  for (std::size_t i = 0; i < old_bounds.size(); ++i)
+    old_bounds[i] = solver.bound_state(static_cast<int>(i));
+  int j = 0;
+  for (int k = 0; k < K; ++k) {
+    const double mid = 0.5 * (times[k] + times[k + 1]);
+    while (j + 1 < K && solved_times[j + 1] <= mid) ++j;
+    const bool inside = mid >= solved_times[0] && mid < solved_times[K];
+    for (int s = 0; s < S; ++s) {
+      const int slot = k * S + s, id = slot_ids[slot];
+      int from = -1;
+      for (int o = 0; inside && id >= 0 && o < S; ++o)
+        if (solved_ids[j * S + o] == id) from = j * S + o;
+      for (int r = 0; r < rows; ++r)
+        solver.set_ineq_state(slot * rows + r,
+                              from >= 0 ? old_rows[from * rows + r] : qp::RowState::Inactive);
+      for (int c = 0; c < 6; ++c)
+        solver.set_bound_state(slot * 6 + c,
+                               from >= 0 ? old_bounds[from * 6 + c] : qp::RowState::Inactive);
+    }
+  }
 }
 
 void PreviewController::Workspace::write_plan(const Schedule& sch, const Eigen::Vector3d& L0,
@@ -357,6 +397,7 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   // --- Stage 6: solve (warm-started from the previous working set).
   unsigned changed = qp::UpdateHessian | qp::UpdateVectors;
   if (rows_changed) changed |= qp::UpdateConstraints;
+  if (st.qp.warm_start && st.shift_warm_start && w.has_solution) w.shift_working_set();
   const qp::Result res = w.solver.solve(qp, changed);
   ReplanResult out;
   out.build_ms = build_ms;
@@ -368,9 +409,14 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
     std::snprintf(out.reason, sizeof(out.reason), "QP %s at t = %.3f s: %s",
                   qp::to_string(res.status), t, res.message);
     w.previous_ids.assign(K * S, -2);  // force a full rebuild after a failure
+    w.has_solution = false;
+    w.solver.reset_working_set();
     return out;
   }
   w.U = w.solver.x();
+  w.solved_ids = w.slot_ids;
+  w.solved_times = w.times;
+  w.has_solution = true;
 
   // --- Stage 7: roll the model forward with the solution and check the tracking.
   w.x[0] = w.free[0];

@@ -35,6 +35,9 @@ struct Settings {
   /// reported ReferenceUnreachable, m. The constant-speed reference of III-C may lead or lag the
   /// stances by a few decimetres on long sequences: this only catches gross failures.
   double max_tracking_error = 1.0;
+  /// Warm start: carry the previous working set over by time (sample k takes the rows its
+  /// contacts had in the old sample at the same time) rather than by row index.
+  bool shift_warm_start = true;
   qp::Settings qp;  ///< warm start on by default
 };
 

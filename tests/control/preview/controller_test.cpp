@@ -17,6 +17,15 @@ Schedule schedule_of(std::vector<stance::Stance> stances, const ScheduleOptions&
   return make_schedule(testing::timed(std::move(stances)), kMass, {0, 0, -9.81}, {}, o);
 }
 
+// One double-support stance, CoM 0.8 m above the middle of the feet.
+std::vector<stance::Stance> standing() {
+  std::vector<stance::Stance> st(1);
+  st[0].contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
+  st[0].com = {0, 0, 0.8};
+  st[0].com_given = true;
+  return st;
+}
+
 MeasuredState at_rest(const Eigen::Vector3d& com) {
   MeasuredState m;
   m.com = com;
@@ -45,10 +54,7 @@ void expect_dynamics_consistent(const Schedule& s, const PreviewPlan& p, const M
 }
 
 TEST(PreviewController, StaticStanceHoldsWithZeroMomentum) {
-  std::vector<stance::Stance> st(1);
-  st[0].contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
-  st[0].com = {0, 0, 0.8};
-  st[0].com_given = true;
+  const std::vector<stance::Stance> st = standing();
   const Schedule s = schedule_of(st);
   PreviewController c;
   const PreviewPlan p = plan_ok(c, s, 0.0, at_rest({0, 0, 0.8}));
@@ -130,10 +136,7 @@ TEST(PreviewController, RotatingTheProblemRotatesTheSolution) {
 }
 
 TEST(PreviewController, PickupRaisesNormalForcesByObjectWeight) {
-  std::vector<stance::Stance> st(1);
-  st[0].contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
-  st[0].com = {0, 0, 0.8};
-  st[0].com_given = true;
+  const std::vector<stance::Stance> st = standing();
   const double m_obj = 2.0, t_pick = 1.0;
   // Object at CoM height in front: the combined CoM moves forward, not up.
   const Schedule s = make_schedule(testing::timed(st), kMass, {0, 0, -9.81},
@@ -159,10 +162,7 @@ TEST(PreviewController, PickupRaisesNormalForcesByObjectWeight) {
 }
 
 TEST(PreviewController, KnownExternalPushIsCompensatedByContactForces) {
-  std::vector<stance::Stance> st(1);
-  st[0].contacts = {testing::foot("left_foot", 0, 0.1), testing::foot("right_foot", 0, -0.1)};
-  st[0].com = {0, 0, 0.8};
-  st[0].com_given = true;
+  const std::vector<stance::Stance> st = standing();
   Schedule s = make_schedule(testing::timed(st), kMass, {0, 0, -9.81}, {});
   ExternalWrench push;
   push.begin = 0.6;
@@ -255,6 +255,12 @@ TEST(PreviewController, RecedingHorizonReplansFromMeasuredState) {
     ASSERT_TRUE(r.ok()) << "t = " << t << ": " << r.reason;
     if (i == 0) iterations_cold = r.qp_iterations;
     EXPECT_FALSE(c.replan_due(t + 0.05));
+    if (i % 10 == 5) {  // the warm-started optimum is the cold one (convex QP)
+      PreviewController cold(set);
+      PreviewPlan pc = cold.make_plan();
+      ASSERT_TRUE(cold.replan(s, t, m, pc).ok());
+      EXPECT_NEAR(pc.cost, p.cost, 1e-7 * (1 + std::abs(p.cost)));
+    }
     EXPECT_LT(testing::max_constraint_violation(s, p), 1e-6);
     const PlanPoint q = p.sample(t + 0.1);  // the plan is tracked perfectly
     m = {q.com, q.com_velocity, q.angular_momentum};
@@ -305,7 +311,9 @@ TEST(PreviewController, LadderPlansBetterWithTheClimbingDirectionOffTheAxis) {
               to_string(rg.status), sway_g, climb_g, sway_l, climb_l);
   // The gravity-aligned frame prescribes the climb (eq. 3 along the climbing direction): it
   // cannot trade it against the contacts and tracks it worse (or fails).
-  if (rg.ok()) EXPECT_GT(climb_g, 1.5 * climb_l);
+  if (rg.ok()) {
+    EXPECT_GT(climb_g, 1.5 * climb_l);
+  }
   EXPECT_LT(sway_l, 0.01);
 }
 }  // namespace
