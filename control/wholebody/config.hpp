@@ -7,9 +7,12 @@ namespace corniche::wholebody {
 
 /// Weights and gains of the whole-body QP tasks (cost = Σ weight · ‖task error‖²).
 struct TaskWeights {
-  double com_xy = 200.0;              ///< CoM position/velocity, x and y (paper: 200)
-  double com_z = 20.0;                ///< CoM position/velocity, z (paper: 20)
-  double momentum_xy = 1.0;           ///< angular momentum about x, y (paper: 1)
+  double com_xy = 200.0;  ///< CoM position/velocity, x and y (paper: 200)
+  double com_z = 20.0;    ///< CoM position/velocity, z (paper: 20)
+  /// Angular momentum about x, y. The paper uses 1; with it (tracking the preview's L, or
+  /// regulating L to 0) our flat walk in Bullet drifts sideways and falls after ~6 s, while
+  /// without it it completes, so the default is 0 (the paper also disables it in V-B).
+  double momentum_xy = 0.0;
   double lz_dot = 0.0;                ///< track the preview's L̇z (future-work option; 0 = off)
   double posture = 2.0;               ///< posture (paper: 2)
   double target_position = 20.0;      ///< contact target position (paper: 20)
@@ -23,8 +26,11 @@ struct TaskWeights {
 
 /// Feedback gains turning task errors into desired accelerations (ẍ* = ẍ_ref + Kd ė + Kp e).
 struct TaskGains {
-  double com_kp = 100.0, com_kd = 20.0;         ///< CoM tracking
-  double momentum_kd = 10.0;                    ///< angular momentum (L̇* = -kd L)
+  double com_kp = 100.0, com_kd = 20.0;  ///< CoM tracking
+  double momentum_kd = 10.0;             ///< angular momentum (L̇* = -kd L)
+  /// True: the momentum task tracks the preview's L and L̇; false: it regulates L to zero
+  /// (the preview's own reference, Section III-C), with L̇* = −kd L.
+  bool momentum_from_plan = true;
   double posture_kp = 25.0, posture_kd = 10.0;  ///< posture
   double target_kp = 400.0, target_kd = 40.0;   ///< contact targets / swing tracking
   double contact_kd = 20.0;                     ///< drift damping on non-sliding contacts

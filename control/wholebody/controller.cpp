@@ -262,8 +262,12 @@ struct Controller::Impl {
     ref.com = pp.com;
     ref.com_velocity = pp.com_velocity;
     ref.com_acceleration = pp.com_acceleration;
-    ref.angular_momentum = pp.angular_momentum;
-    ref.angular_momentum_rate = pp.angular_momentum_rate;
+    ref.angular_momentum.setZero();
+    ref.angular_momentum_rate.setZero();
+    if (config.gains.momentum_from_plan) {
+      ref.angular_momentum = pp.angular_momentum;
+      ref.angular_momentum_rate = pp.angular_momentum_rate;
+    }
     ref.angular_momentum_rate.z() = pp.lz_dot;
     const int last = static_cast<int>(seq.stances.size()) - 1;
     ref.posture =
