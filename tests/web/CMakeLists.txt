@@ -7,10 +7,9 @@ target_link_libraries(viewer_test_server PRIVATE corniche_http_render corniche_h
 
 find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
+  set(_server --server $<TARGET_FILE:viewer_test_server> --web-root ${PROJECT_SOURCE_DIR}/web)
   if(TARGET corniche-server AND EXISTS ${PROJECT_SOURCE_DIR}/assets/scenes/carry.yaml)
-    set(_server --corniche-server $<TARGET_FILE:corniche-server>)
-  else()
-    set(_server --server $<TARGET_FILE:viewer_test_server> --web-root ${PROJECT_SOURCE_DIR}/web)
+    list(APPEND _server --corniche-server $<TARGET_FILE:corniche-server>)
   endif()
   add_test(NAME web_viewer
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer.test.mjs ${_server}

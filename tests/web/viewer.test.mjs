@@ -2,7 +2,8 @@
 // playwright-core): the page loads and connects, shows a non-blank frame, the plots update,
 // and pressing "pick up" in the carry scene gets an accepted reply. Saves a screenshot.
 //
-// usage: node viewer.test.mjs --screenshot FILE (--server BIN --web-root DIR | --corniche-server BIN)
+// usage: node viewer.test.mjs --screenshot FILE [--corniche-server BIN] --server BIN --web-root DIR
+// (corniche-server --scene carry when given and built, else the synthetic test server).
 // Exit code 77 means "skipped" (no Chromium or no playwright-core installed).
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, existsSync } from 'node:fs';
@@ -32,6 +33,10 @@ function freePort() {
 async function startServer() {
   const port = await freePort();
   let cmd, argv;
+  if (args['corniche-server'] && !existsSync(args['corniche-server'])) {
+    console.log(`note: ${args['corniche-server']} not built; using the synthetic test server`);
+    delete args['corniche-server'];
+  }
   if (args['corniche-server']) {
     cmd = args['corniche-server'];
     argv = ['--scene', 'carry', '--http', String(port), '--bind', '127.0.0.1', '--domain', String(100 + (process.pid % 100))];
@@ -42,6 +47,7 @@ async function startServer() {
   const child = spawn(cmd, argv, { stdio: ['pipe', 'pipe', 'pipe'], env: { ...process.env,
     CYCLONEDDS_URI: '<General><Interfaces><NetworkInterface name="lo" multicast="true"/></Interfaces></General>' } });
   let log = '';
+  child.on('error', (e) => { log += `spawn failed: ${e.message}\n`; });
   child.stdout.on('data', (d) => { log += d; });
   child.stderr.on('data', (d) => { log += d; });
   // Ready when the port accepts connections.

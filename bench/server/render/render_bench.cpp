@@ -1,6 +1,8 @@
 // Render + JPEG encode per frame at 640x480 on both backends (target <= 5 ms), for our robot
 // Mistral (primitives, posed by forward kinematics at half-sitting, in the carry scene with
 // footprints, force arrows and a CoM plan) and for the 35 JVRC-1 COLLADA meshes (8,733 triangles).
+// CPU time is the whole process's (llvmpipe rasterises on its own threads), which stays
+// meaningful when other work shares the machine; wall time is the latency seen alone.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -143,17 +145,17 @@ void BM_EncodeOnly(benchmark::State& state) {
 }
 
 BENCHMARK_CAPTURE(BM_RenderEncode_Mistral, osmesa, render::Backend::OSMesa)
-    ->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderEncode_Mistral, egl, render::Backend::Egl)
-    ->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderOnly_Mistral, osmesa, render::Backend::OSMesa)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RenderOnly_Mistral, egl, render::Backend::Egl)->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RenderOnly_Mistral, egl, render::Backend::Egl)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderEncode_JvrcMeshes, osmesa, render::Backend::OSMesa)
-    ->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderEncode_JvrcMeshes, egl, render::Backend::Egl)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EncodeOnly)->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodeOnly)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
