@@ -111,17 +111,21 @@ StanceSpec stance_from_yaml(const YAML::Node& n, const std::string& where) {
 
 CommandSpec command_from_yaml(const YAML::Node& n, const std::string& where) {
   if (!n.IsMap()) throw SpecError(where + ": expected a map with a kind");
-  check_keys(
-      n, where,
-      {"kind", "stance_index", "stance_label", "stance", "robot_surface", "environment_surface",
-       "position", "orientation", "yaw", "duration", "object", "steps", "scene", "clock"});
+  check_keys(n, where,
+             {"kind", "stance_index", "stance_label", "stance", "robot_surface",
+              "environment_surface", "position", "orientation", "yaw", "duration", "object",
+              "steps", "scene", "clock", "offset"});
   if (!n["kind"]) throw SpecError(where + ".kind: missing");
   const std::string kind = scalar<std::string>(n["kind"], where + ".kind");
   CommandSpec c;
   auto k = command_kind(kind);
   if (!k) throw SpecError(where + ".kind: '" + kind + "' is not a command");
   c.kind = *k;
-  if (n["stance_index"]) c.stance_index = scalar<int>(n["stance_index"], where + ".stance_index");
+  if (n["stance_index"]) {
+    c.stance_index = n["stance_index"].IsScalar() && n["stance_index"].Scalar() == "last"
+                         ? kLastStance
+                         : scalar<int>(n["stance_index"], where + ".stance_index");
+  }
   if (n["stance_label"])
     c.stance_label = scalar<std::string>(n["stance_label"], where + ".stance_label");
   if (n["stance"]) c.stance = stance_from_yaml(n["stance"], where + ".stance");
@@ -133,6 +137,8 @@ CommandSpec command_from_yaml(const YAML::Node& n, const std::string& where) {
   }
   if (n["position"]) c.position = numbers<3>(n["position"], where + ".position");
   c.orientation = orientation(n, where, c.orientation);
+  c.has_orientation = n["orientation"] || n["yaw"];
+  if (n["offset"]) c.offset = numbers<3>(n["offset"], where + ".offset");
   if (n["duration"]) c.duration = scalar<double>(n["duration"], where + ".duration");
   if (n["object"]) c.object = scalar<std::string>(n["object"], where + ".object");
   if (n["steps"]) c.steps = scalar<std::uint32_t>(n["steps"], where + ".steps");

@@ -34,6 +34,9 @@ struct StanceSpec {
   std::optional<std::array<double, 3>> com;
 };
 
+/// `stance_index: last` in scripts: the client resolves it to the last stance of the sequence.
+inline constexpr int kLastStance = -2;
+
 struct CommandSpec {
   corniche_msg_CommandKind kind = corniche_msg_CMD_PAUSE;
   int stance_index = -1;
@@ -42,6 +45,10 @@ struct CommandSpec {
   std::string robot_surface, environment_surface;
   std::array<double, 3> position{};
   std::array<double, 4> orientation{0, 0, 0, 1};
+  bool has_orientation = false;  ///< orientation or yaw was given
+  /// move_contact in scripts: move the contact by this from where the sequence has it now
+  /// (the client reads the stance sequence first); position is then ignored.
+  std::optional<std::array<double, 3>> offset;
   double duration = -1.0;
   std::string object;
   std::uint32_t steps = 0;

@@ -154,10 +154,17 @@ ScriptStep parse_step(const YAML::Node& n, const std::string& where) {
       s.kind = contact ? ScriptStep::Kind::ExpectContact : ScriptStep::Kind::ExpectStance;
       if (!c["robot_surface"]) throw SpecError(w + ".robot_surface: missing");
       s.surface = text(c["robot_surface"], w + ".robot_surface");
-      if (!c["position"] || !c["position"].IsSequence() || c["position"].size() != 3) {
-        throw SpecError(w + ".position: expected [x, y, z]");
+      if (contact && c["at_stance"]) {  // where the stance sequence puts that contact
+        s.stance_index = c["at_stance"].IsScalar() && c["at_stance"].Scalar() == "last"
+                             ? kLastStance
+                             : static_cast<int>(number(c["at_stance"], w + ".at_stance"));
+      } else {
+        if (!c["position"] || !c["position"].IsSequence() || c["position"].size() != 3) {
+          throw SpecError(w + ".position: expected [x, y, z]" +
+                          (contact ? std::string(" (or at_stance: index)") : std::string()));
+        }
+        for (int i = 0; i < 3; ++i) s.position[i] = number(c["position"][i], w + ".position");
       }
-      for (int i = 0; i < 3; ++i) s.position[i] = number(c["position"][i], w + ".position");
       if (c["tolerance"]) s.tolerance = number(c["tolerance"], w + ".tolerance");
       if (!contact) {
         if (!c["index"]) throw SpecError(w + ".index: missing");
@@ -169,6 +176,12 @@ ScriptStep parse_step(const YAML::Node& n, const std::string& where) {
           contact ? "measured contact" : ("stance " + std::to_string(s.stance_index)).c_str(),
           s.surface.c_str(), s.position[0], s.position[1], s.position[2]);
       s.description = b;
+      if (contact && s.stance_index != -1) {
+        s.description =
+            "expect measured contact " + s.surface + " where stance " +
+            (s.stance_index == kLastStance ? std::string("last") : std::to_string(s.stance_index)) +
+            " puts it";
+      }
       return s;
     }
     throw SpecError(where + ".expect: needs state, contact or stance");
@@ -191,6 +204,32 @@ std::string fmt3(const std::array<double, 3>& p) {
 double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                    (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// The planned contact of `surface` in stance `index` (or `label`) of the current sequence.
+std::optional<ContactView> planned_contact(Session& session, int index, const std::string& label,
+                                           const std::string& surface, std::string* why) {
+  auto v = session.stances(std::chrono::milliseconds(2000));
+  if (!v) {
+    *why = "no stance sequence received";
+    return std::nullopt;
+  }
+  int i = index == kLastStance ? static_cast<int>(v->stances.size()) - 1 : index;
+  if (index == -1) {
+    for (std::size_t k = 0; k < v->stances.size(); ++k) {
+      if (v->stances[k].label == label) i = static_cast<int>(k);
+    }
+  }
+  if (i < 0 || i >= static_cast<int>(v->stances.size())) {
+    *why = "stance " + (index >= 0 ? std::to_string(index) : "'" + label + "'") +
+           " does not exist (" + std::to_string(v->stances.size()) + " stances)";
+    return std::nullopt;
+  }
+  for (const ContactView& k : v->stances[i].contacts) {
+    if (k.robot_surface == surface) return k;
+  }
+  *why = "stance " + std::to_string(i) + " has no contact " + surface;
+  return std::nullopt;
 }
 
 std::chrono::milliseconds ms(double s) {
@@ -301,7 +340,22 @@ ScriptResult run_script(
     for (EventView& e : session.events()) seen.push_back(std::move(e));
     switch (st.kind) {
       case ScriptStep::Kind::Command: {
-        CommandSample sample(st.command);
+        CommandSpec spec = st.command;
+        if (spec.stance_index == kLastStance) {
+          auto v = session.stances(std::chrono::milliseconds(2000));
+          if (!v || v->stances.empty())
+            return fail(i, "stance_index last: no stance sequence received");
+          spec.stance_index = static_cast<int>(v->stances.size()) - 1;
+        }
+        if (spec.offset) {  // relative move: from where the sequence has the contact now
+          std::string why;
+          auto k = planned_contact(session, spec.stance_index, spec.stance_label,
+                                   spec.robot_surface, &why);
+          if (!k) return fail(i, "offset: " + why);
+          for (int d = 0; d < 3; ++d) spec.position[d] = k->position[d] + (*spec.offset)[d];
+          if (!spec.has_orientation) spec.orientation = k->orientation;
+        }
+        CommandSample sample(spec);
         ReplyView rep;
         try {
           rep = session.send(sample.get(), ms(st.timeout_s));
@@ -373,10 +427,17 @@ ScriptResult run_script(
         }
         if (c == nullptr)
           return fail(i, st.surface + " is not in contact (step " + std::to_string(s->step) + ")");
-        const double d = distance(c->position, st.position);
+        std::array<double, 3> target = st.position;
+        if (st.stance_index != -1) {
+          std::string why;
+          auto k = planned_contact(session, st.stance_index, "", st.surface, &why);
+          if (!k) return fail(i, why);
+          target = k->position;
+        }
+        const double d = distance(c->position, target);
         if (d > st.tolerance) {
           return fail(i, st.surface + " is at " + fmt3(c->position) + ", " + std::to_string(d) +
-                             " m from " + fmt3(st.position) + " (tolerance " +
+                             " m from " + fmt3(target) + " (tolerance " +
                              std::to_string(st.tolerance) + ")");
         }
         break;
