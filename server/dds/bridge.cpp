@@ -131,6 +131,9 @@ struct Bridge::Impl {
     while (!stop) {
       auto snap = snapshots.wait_newer(generation, std::chrono::milliseconds(100));
       if (stop) break;
+      if (snapshots.closed()) {  // the loop has ended: nothing new will come
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
       if (snap) {
         if (snap->stances && (snap->stances != last_stances || snap->scene != last_scene)) {
           corniche_msg_StanceSequence s;

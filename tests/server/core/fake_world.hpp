@@ -91,9 +91,9 @@ class FakePlant final : public Plant {
     out.object_twists.assign(scene_.objects.size(), Eigen::Matrix<double, 6, 1>::Zero());
     out.contacts.resize(2);
     out.contacts[0] =
-        ContactWrench{"left_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero()};
+        ContactWrench{"left_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero(), scene::Pose{}};
     out.contacts[1] =
-        ContactWrench{"right_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero()};
+        ContactWrench{"right_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero(), scene::Pose{}};
     out.com = Eigen::Vector3d(0.0, 0.0, 0.75);
   }
 
