@@ -9,7 +9,11 @@
 
 #include "control/model/data.hpp"
 #include "control/model/kinematics.hpp"
+#include "server/render/jpeg.hpp"
 #include "server/render/renderer.hpp"
+
+#include <cstdlib>
+#include <fstream>
 
 namespace corniche::render {
 namespace {
@@ -68,6 +72,13 @@ TEST_P(SceneDrawerTest, MistralPixelsAppearWhereTheCameraProjectsIt) {
   cam.distance = 3.0f;
   auto renderer = make_renderer(GetParam(), kW, kH);
   const Image& img = renderer->render(list, cam);
+  if (const char* dump = std::getenv("CORNICHE_RENDER_DUMP")) {  // for a look by eye
+    std::vector<std::uint8_t> jpeg;
+    JpegEncoder().encode(img, 90, jpeg);
+    std::ofstream(std::string(dump) + "_" + std::string(backend_name(GetParam())) + ".jpg",
+                  std::ios::binary)
+        .write(reinterpret_cast<const char*>(jpeg.data()), jpeg.size());
+  }
   const Color bg = list.background;
   auto background = [&](int x, int y) {
     const std::uint8_t* q = img.at(x, y);
