@@ -1,0 +1,1 @@
+corniche_add_bench(NAME bench_server_dds SOURCES dds_bench.cpp LIBS corniche_dds corniche_client)
