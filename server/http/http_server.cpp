@@ -273,6 +273,8 @@ HttpServer::HttpServer(HttpOptions options, MessageHandler on_message, JoinHandl
   const std::string listen = (v6 ? "[" + d.options.bind_address + "]" : d.options.bind_address) +
                              ":" + std::to_string(d.options.port);
   // Each WebSocket holds a worker thread for its lifetime; keep a few more for plain requests.
+  // tcp_nodelay: civetweb writes a frame header and its payload separately; with Nagle the
+  // payload waits for the delayed ACK of the header (about 40 ms on loopback).
   const std::string threads = std::to_string(d.options.max_clients + 6);
   const char* opts[] = {"listening_ports",
                         listen.c_str(),
@@ -282,6 +284,8 @@ HttpServer::HttpServer(HttpOptions options, MessageHandler on_message, JoinHandl
                         "yes",
                         "websocket_timeout_ms",
                         "3600000",
+                        "tcp_nodelay",
+                        "1",
                         "request_timeout_ms",
                         "10000",
                         nullptr};
