@@ -58,3 +58,4 @@ void BM_WholeBodyStepSwing(benchmark::State& state) {
 BENCHMARK(BM_WholeBodyStepSwing)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+BENCHMARK_MAIN();
