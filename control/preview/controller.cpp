@@ -63,6 +63,7 @@ struct PreviewController::Workspace {
     v3.resize(K + 1);
     U = Eigen::VectorXd::Zero(6 * K * S);
     wu = Eigen::VectorXd::Zero(nu);
+    yaw_row = Eigen::VectorXd::Zero(nu);
   }
 
   void write_plan(const Schedule& sch, const Eigen::Vector3d& L0, PreviewPlan& plan) const;
@@ -93,8 +94,9 @@ struct PreviewController::Workspace {
   qp::Solver solver;
   Condensed condensed;
   StaticCheck statics;
-  Eigen::VectorXd U;   // K*nu solution
-  Eigen::VectorXd wu;  // nu: W_u of one sample
+  Eigen::VectorXd U;        // K*nu solution
+  Eigen::VectorXd wu;       // nu: W_u of one sample
+  Eigen::VectorXd yaw_row;  // nu: linearised L̇3 of one sample (Weights::yaw_rate)
   bool has_plan = false;
   double last_replan = -kInf;
 };
@@ -368,6 +370,28 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   // --- Stage 4: condensed cost (eqs. 8, 15).
   qp::Problem& qp = w.problem;
   condense(w.A, w.B, w.free, w.ref, Wx, wu, w.condensed, qp.H, qp.g);
+  if (wt.yaw_rate > 0.0) {
+    // (L̇3)² ≈ (c u + d)² with r from the reference at the sample midpoint (linear in u).
+    for (int k = 0; k < K; ++k) {
+      const SampleKnowns& kn = w.knowns[k];
+      Eigen::Vector3d rr, vr;
+      sch.com_reference.at(0.5 * (w.times[k] + w.times[k + 1]), rr, vr);
+      const Eigen::Vector3d r_ref = R * rr;
+      w.yaw_row.setZero();
+      for (int s = 0; s < w.counts[k]; ++s) {
+        const ContactModel& c = sch.contacts[w.slot_ids[k * S + s]];
+        const Eigen::Matrix3d M = R * c.rotation;
+        const Eigen::Vector3d p = R * c.position - r_ref;
+        w.yaw_row.segment<3>(6 * s) = p.x() * M.row(1) - p.y() * M.row(0);
+        w.yaw_row.segment<3>(6 * s + 3) = M.row(2);
+      }
+      const double d =
+          kn.ext_moment.z() - r_ref.x() * kn.ext_force.y() + r_ref.y() * kn.ext_force.x();
+      const double wk = wt.yaw_rate * kn.duration;
+      qp.H.block(k * nu, k * nu, nu, nu).noalias() += wk * w.yaw_row * w.yaw_row.transpose();
+      qp.g.segment(k * nu, nu) += wk * d * w.yaw_row;
+    }
+  }
 
   // --- Stage 5: constraints (3), (9)–(11) in local contact frames. Rows only change with the
   // slot → contact assignment; the right-hand side of (3) changes every replan.

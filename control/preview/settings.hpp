@@ -14,6 +14,11 @@ struct Weights {
   double angular_momentum = 100.0;  ///< on L1, L2 (reference zero)
   double force = 1e-5;              ///< on f̃x, f̃y, f̃z of every contact
   double moment = 1e-4;             ///< on l̃x, l̃y, l̃z of every contact
+  /// Not in the paper (which leaves L̇ along w3 uncontrolled): weight on (L̇3)² T per sample,
+  /// with L̇3 linearised about the reference CoM. 0 keeps the paper's formulation; a small
+  /// value (e.g. 1e-2) limits the yaw momentum drift of asymmetric stances (hand on a side
+  /// plank). The a posteriori L̇z of the plan is exact either way.
+  double yaw_rate = 0.0;
 };
 
 /// Sizes and gains of a PreviewController (fixed at construction).

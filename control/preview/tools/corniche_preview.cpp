@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--after", extra, "plan this long after the last stance, s")
       ->capture_default_str();
+  app.add_option("--yaw-weight", settings.weights.yaw_rate,
+                 "weight on the linearised L̇z (0: uncontrolled, as in the paper)")
+      ->capture_default_str();
   app.add_option("--axis", axis, "preferred axis w3 (3 numbers, default: against gravity)")
       ->expected(3);
   CLI11_PARSE(app, argc, argv);

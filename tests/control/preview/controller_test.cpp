@@ -316,5 +316,24 @@ TEST(PreviewController, LadderPlansBetterWithTheClimbingDirectionOffTheAxis) {
   }
   EXPECT_LT(sway_l, 0.01);
 }
+TEST(PreviewController, OptionalYawWeightReducesTheUncontrolledMomentum) {
+  const Schedule s = schedule_of(testing::corniche_stances(2));
+  Settings set;
+  set.max_contacts = 3;
+  const MeasuredState m = at_rest(s.com_reference.points.front());
+  auto yaw_drift = [&](double weight) {
+    set.weights.yaw_rate = weight;
+    PreviewController c(set);
+    const PreviewPlan p = plan_ok(c, s, 0.5, m);
+    EXPECT_LT(testing::max_constraint_violation(s, p), 1e-6);
+    expect_dynamics_consistent(s, p, m, kMass, 1e-7, 1e-6);  // L3 still exact a posteriori
+    double worst = 0.0;
+    for (int k = 0; k <= p.num_samples; ++k)
+      worst = std::max(worst, std::abs(p.angular_momentum[k].z()));
+    return worst;
+  };
+  const double paper = yaw_drift(0.0), weighted = yaw_drift(0.1);
+  EXPECT_LT(weighted, 0.5 * paper) << paper << " vs " << weighted;
+}
 }  // namespace
 }  // namespace corniche::preview
