@@ -18,6 +18,10 @@ std::atomic<bool> counting{false};
 std::atomic<int> allocations{0};
 }  // namespace
 
+// GCC cannot see that the replaced operator new below is malloc-backed, and warns that the
+// matching deletes call free() on "new" memory; the pairing is exactly right here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t n) {
   if (counting) ++allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;

@@ -42,12 +42,15 @@ TEST_P(SceneFile, LoadsWithContactsOnTheirSurfaces) {
   // a sole moves at most 0.6 m (a stride) between its successive placements
   for (const char* sole : {"left_foot", "right_foot"}) {
     const Contact* last = nullptr;
-    for (const Stance& st : s.stances)
-      for (const Contact& c : st.contacts)
-        if (c.robot_surface == sole) {
-          if (last) EXPECT_LE((c.pose.position - last->pose.position).norm(), 0.6) << st.key;
-          last = &c;
+    for (const Stance& st : s.stances) {
+      for (const Contact& c : st.contacts) {
+        if (c.robot_surface != sole) continue;
+        if (last) {
+          EXPECT_LE((c.pose.position - last->pose.position).norm(), 0.6) << st.key;
         }
+        last = &c;
+      }
+    }
   }
 }
 
