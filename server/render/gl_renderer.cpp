@@ -29,13 +29,13 @@ void main() {
 )";
 
 // u_mode: 0 lit, 1 flat colour (lines), 2 lit checkerboard of 0.5 m squares (ground).
+// Diffuse only: a specular term cost llvmpipe 2-3 ms of CPU per 640x480 frame.
 constexpr const char* kFragmentShader = R"(#version 330
 in vec3 v_normal;
 in vec3 v_world;
 uniform vec4 u_color;
 uniform int u_mode;
 uniform vec3 u_light;
-uniform vec3 u_eye;
 out vec4 frag;
 void main() {
   if (u_mode == 1) { frag = u_color; return; }
@@ -47,9 +47,7 @@ void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   float diffuse = max(dot(n, u_light), 0.0);
-  vec3 h = normalize(u_light + normalize(u_eye - v_world));
-  float spec = 0.15 * pow(max(dot(n, h), 0.0), 32.0);
-  frag = vec4(base * (0.35 + 0.65 * diffuse) + vec3(spec), u_color.a);
+  frag = vec4(base * (0.35 + 0.65 * diffuse), u_color.a);
 }
 )";
 
@@ -128,7 +126,6 @@ class GlRenderer final : public Renderer {
     const Eigen::Vector3f light =
         ((eye - camera.target).normalized() + Eigen::Vector3f(0, 0, 1.5f)).normalized();
     gl_.Uniform3fv(u_light_, 1, light.data());
-    gl_.Uniform3fv(u_eye_, 1, eye.data());
 
     // Opaque solids first, then arrows and lines, then everything translucent.
     for (const Shape& s : list.shapes)
@@ -207,7 +204,6 @@ class GlRenderer final : public Renderer {
     u_color_ = gl_.GetUniformLocation(program_, "u_color");
     u_mode_ = gl_.GetUniformLocation(program_, "u_mode");
     u_light_ = gl_.GetUniformLocation(program_, "u_light");
-    u_eye_ = gl_.GetUniformLocation(program_, "u_eye");
   }
 
   GpuMesh upload(const MeshData& m) {
@@ -350,8 +346,7 @@ class GlRenderer final : public Renderer {
   std::unique_ptr<GlContext> context_;
   GlApi gl_;
   GLuint program_ = 0;
-  GLint u_mvp_ = -1, u_model_ = -1, u_normal_ = -1, u_color_ = -1, u_mode_ = -1, u_light_ = -1,
-        u_eye_ = -1;
+  GLint u_mvp_ = -1, u_model_ = -1, u_normal_ = -1, u_color_ = -1, u_mode_ = -1, u_light_ = -1;
   GpuMesh box_, cylinder_, sphere_, cone_, square_;
   GLuint line_vao_ = 0, line_vbo_ = 0;
   GLuint fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
