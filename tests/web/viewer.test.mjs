@@ -89,8 +89,10 @@ try {
 
   // A non-blank frame: at least two frames shown, and the image is not a single colour.
   await waitFor(page, () => window.corniche.stats.frames >= 2, null, 'two frames');
-  const spread = await page.evaluate(() => {
+  // The <img> swaps to a new frame about 30 times a second; sample it between two swaps.
+  const sample = () => page.evaluate(() => {
     const img = document.getElementById('frame');
+    if (!img.complete || img.naturalWidth === 0) return null;
     const c = document.createElement('canvas');
     c.width = img.naturalWidth; c.height = img.naturalHeight;
     const g = c.getContext('2d');
@@ -105,6 +107,12 @@ try {
     }
     return { w: c.width, h: c.height, range: hi - lo, colours: colours.size };
   });
+  let spread = null;
+  for (let i = 0; i < 50 && !spread; i++) {
+    spread = await sample().catch(() => null);
+    if (!spread) await page.waitForTimeout(20);
+  }
+  if (!spread) fail('could not sample the frame image');
   console.log('frame', spread);
   if (spread.w < 16 || spread.range < 40 || spread.colours < 8) fail(`blank frame: ${JSON.stringify(spread)}`);
 
