@@ -1,2 +1,2 @@
 # Tests mirror the source folders.
-corniche_add_subdirs(control server client web closed_loop)
+corniche_add_subdirs(support control server client web closed_loop)

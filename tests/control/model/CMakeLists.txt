@@ -8,4 +8,4 @@ corniche_add_test(NAME model_test
     jacobian_test.cpp
     robot_description_test.cpp
     urdf_test.cpp
-  LIBS corniche_model)
+  LIBS corniche_model corniche_test_allocation)

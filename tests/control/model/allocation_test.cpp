@@ -1,9 +1,5 @@
-// The algorithms never allocate once Data is sized: global operator new is counted while the
+// The algorithms never allocate once Data is sized: every heap allocation is counted while the
 // whole-body cycle and the other algorithms run.
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "control/model/all_terms.hpp"
 #include "control/model/center_of_mass.hpp"
 #include "control/model/centroidal.hpp"
@@ -12,27 +8,7 @@
 #include "control/model/jacobian.hpp"
 #include "control/model/rnea.hpp"
 #include "tests/control/model/robots.hpp"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<int> allocations{0};
-}  // namespace
-
-// GCC cannot see that the replaced operator new below is malloc-backed, and warns that the
-// matching deletes call free() on "new" memory; the pairing is exactly right here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "tests/support/allocation_counter.hpp"
 
 namespace corniche::model::test {
 namespace {
@@ -47,8 +23,8 @@ TEST_P(AllocationTest, AlgorithmsDoNotAllocate) {
   Matrix6Xd J(6, m.nv);
   std::vector<Force> fext(data.nb);
   const int f = desc_->contact("left_foot")->frame_id;
-  allocations = 0;
-  counting = true;
+  ASSERT_TRUE(corniche::test::allocation_counting_works());
+  corniche::test::CountAllocations counter;
   computeAllTerms(m, data, q, v);
   frameJacobian(m, data, f, ReferenceFrame::LocalWorldAligned, J);
   Vector6d b = frameAccelerationBias(m, data, f, ReferenceFrame::Local);
@@ -64,8 +40,7 @@ TEST_P(AllocationTest, AlgorithmsDoNotAllocate) {
   computeCentroidalMomentumTimeVariation(m, data, q, v);
   forwardKinematics(m, data, q, v, a);
   updateFramePlacements(m, data);
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(b.allFinite());
 }
 

@@ -7,7 +7,7 @@ if(TARGET corniche_qp_reference)
                     LIBS corniche_preview corniche_qp_reference LABELS unit TIMEOUT 120)
 endif()
 corniche_add_test(NAME preview_no_allocation_test SOURCES no_allocation_test.cpp
-                  LIBS corniche_preview LABELS unit TIMEOUT 60)
+                  LIBS corniche_preview corniche_test_allocation LABELS unit TIMEOUT 60)
 find_package(nlohmann_json 3 REQUIRED)
 corniche_add_test(NAME preview_tool_test SOURCES tool_test.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS unit TIMEOUT 120)

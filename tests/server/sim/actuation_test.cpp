@@ -3,39 +3,8 @@
 // nothing once running.
 #include <gtest/gtest.h>
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <LinearMath/btAlignedAllocator.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "sim_fixture.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<long> g_bt{0};
-void* counting_alloc(size_t n) {
-  ++g_allocations;
-  ++g_bt;
-  return std::malloc(n);
-}
-void counting_free(void* p) {
-  std::free(p);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "tests/support/allocation_counter.hpp"
 
 namespace corniche::sim {
 namespace {
@@ -72,16 +41,14 @@ TEST(SimActuation, TorqueModeDrivesAJointToItsLimitAndTheLimitHolds) {
 }
 
 TEST(SimActuation, SteppingDoesNotAllocate) {
-  btAlignedAllocSetCustom(counting_alloc, counting_free);
-  {
-    World w(mistral(), flat_floor());
-    for (int k = 0; k < 500; ++k) w.step();  // contacts made, Bullet's pools grown
-    const long before = g_allocations.load();
-    const long bt_before = g_bt.load();
-    for (int k = 0; k < 1000; ++k) w.step();
-    EXPECT_EQ(g_allocations.load() - before, 0) << "bullet " << g_bt.load() - bt_before;
-  }
-  btAlignedAllocSetCustom(std::malloc, std::free);
+  // Bullet's aligned allocator and operator new both end in malloc, which the counter sees.
+  ASSERT_TRUE(corniche::test::allocation_counting_works());
+  World w(mistral(), flat_floor());
+  for (int k = 0; k < 500; ++k) w.step();  // contacts made, Bullet's pools grown
+  EXPECT_EQ(corniche::test::allocations_during([&] {
+              for (int k = 0; k < 1000; ++k) w.step();
+            }),
+            0);
 }
 
 }  // namespace
