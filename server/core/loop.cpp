@@ -200,7 +200,8 @@ struct Loop::Impl {
   void figures() {
     const BrainStatus& b = world.brain->status();
     if (b.has_com_plan) {
-      com_err_sq += (state.com - b.com_plan).squaredNorm();
+      const Eigen::Vector3d& com = b.has_com_measured ? b.com_measured : state.com;
+      com_err_sq += (com - b.com_plan).squaredNorm();
       ++com_samples;
     }
     for (const ContactWrench& w : state.contacts) {

@@ -61,8 +61,10 @@ int main(int argc, char** argv) {
                  "HTTP/WebSocket viewer port on --bind; 0 turns HTTP and rendering off")
       ->capture_default_str();
   app.add_option("--bind", bind, "HTTP bind address")->capture_default_str();
-  app.add_flag("--until-done", until_done,
-               "run the stance sequence to its end, then exit: 0 if it completed, 1 if not");
+  app.add_flag(
+      "--until-done", until_done,
+      "run the stance sequence to its end, then exit: 0 if it completed without a fall, 1 if "
+      "not");
   app.add_option("--report", report, "write the run's figures to this JSON file at exit");
   app.add_option("--duration", duration, "stop after this many seconds of simulated time");
   app.add_option("--journal", journal, "write every applied command with its tick to this file");
@@ -164,7 +166,7 @@ int main(int argc, char** argv) {
       }
       std::cout << "replay reproduced the run: " << result.state_hash << "\n";
     }
-    if (until_done && !result.completed) return 1;
+    if (until_done && (!result.completed || result.fell)) return 1;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "corniche-server: " << e.what() << "\n";

@@ -70,6 +70,10 @@ void WholebodyBrain::refresh_status() {
   const preview::PreviewPlan* plan = s.plan;
   status_.has_com_plan = plan != nullptr && plan->valid;
   status_.com_plan = s.com_plan;
+  // the CoM error figure compares the controller's own measured CoM with its plan at the same
+  // time (the figure of tests/closed_loop), not the plant's CoM at the end of the step
+  status_.has_com_measured = true;
+  status_.com_measured = s.com_measured;
   // a new plan is published when its window start or cost changes (the controller refills
   // one PreviewPlan in place at every replan)
   if (plan != nullptr && plan->valid && !plan->times.empty()) {
@@ -105,7 +109,7 @@ void WholebodyBrain::refresh_view(bool force) {
   view_current_ = s.stance_index;
   view_target_ = s.target_stance;
   auto v = std::make_shared<StanceSequenceView>();
-  v->revision = revision_++;
+  v->revision = revision_;  // bumps only at accepted edits (reset: 0), not at progress
   v->stances = stances_;
   v->status.resize(stances_.size());
   for (int i = 0; i < static_cast<int>(stances_.size()); ++i) {
@@ -141,6 +145,7 @@ Reply WholebodyBrain::apply(const Command& c, std::uint64_t step, const PlantSta
                     "the controller refused the edit: " + w.reason);
     }
     stances_ = std::move(r.stances);
+    ++revision_;
     refresh_view(true);
     return accept(c, step);
   }

@@ -72,7 +72,10 @@ struct BrainStatus {
   std::string held_object;
   bool has_com_plan = false;
   Eigen::Vector3d com_plan = Eigen::Vector3d::Zero();  ///< planned CoM now (CoM error figure)
-  std::shared_ptr<const PlanView> plan;                ///< latest plan, null if none
+  /// true when com_measured is the brain's own measured CoM (else the loop uses the plant's)
+  bool has_com_measured = false;
+  Eigen::Vector3d com_measured = Eigen::Vector3d::Zero();  ///< CoM the brain tracks the plan with
+  std::shared_ptr<const PlanView> plan;                    ///< latest plan, null if none
 };
 
 /// Timing figures of the controller, ms (zero when it has none).

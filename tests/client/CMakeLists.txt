@@ -18,21 +18,24 @@ if(TARGET corniche-server)
     LABELS "client;dds;scenario" TIMEOUT 300)
 endif()
 
-# Closed-loop scenarios: they need the whole-body controller to walk and pick up, which it does
-# not do yet (control/wholebody/controller.cpp is a posture-holding stub). Registered DISABLED
-# so they are listed but not run; enable them (remove DISABLED) once `corniche-server
-# --until-done --scene flat` completes.
+# Closed-loop scenarios with the whole-body controller (control/wholebody/controller.hpp).
 if(TARGET corniche-server)
-  add_test(NAME client_scenario_walk_flat_moved_stance
-    COMMAND ${_dir}/run_scenario.sh ${_bin} 73 ${_dir}/scenarios/walk_flat_moved_stance.yaml
-            --scene flat --clock fast)
+  # bad stance edits and a bad pickup are rejected with their codes while the robot walks `flat`,
+  # the sequence is unchanged (revision 0) and the walk completes
   add_test(NAME client_scenario_bad_commands_walking
     COMMAND ${_dir}/run_scenario.sh ${_bin} 74 ${_dir}/scenarios/bad_commands_walking.yaml
-            --scene flat --clock fast)
+            --scene flat --clock fast --controller wholebody)
+  set_tests_properties(client_scenario_bad_commands_walking PROPERTIES
+    LABELS "client;dds;scenario;closed_loop" TIMEOUT 300)
+  # DISABLED: the controller refuses the move (the left foot is held from the previous stance,
+  # so the edited last stance would change 3 contacts in one transition); needs a multi-stance edit.
+  add_test(NAME client_scenario_walk_flat_moved_stance
+    COMMAND ${_dir}/run_scenario.sh ${_bin} 73 ${_dir}/scenarios/walk_flat_moved_stance.yaml
+            --scene flat --clock fast --controller wholebody)
+  # DISABLED: `carry` does not complete (the posture generator fails on its stance 5).
   add_test(NAME client_scenario_carry_pickup
     COMMAND ${_dir}/run_scenario.sh ${_bin} 75 ${_dir}/scenarios/carry_pickup.yaml
-            --scene carry --clock fast)
-  set_tests_properties(client_scenario_walk_flat_moved_stance client_scenario_bad_commands_walking
-    client_scenario_carry_pickup PROPERTIES LABELS "client;dds;scenario;closed_loop" TIMEOUT 1200
-    DISABLED TRUE)
+            --scene carry --clock fast --controller wholebody)
+  set_tests_properties(client_scenario_walk_flat_moved_stance client_scenario_carry_pickup
+    PROPERTIES LABELS "client;dds;scenario;closed_loop" TIMEOUT 1200 DISABLED TRUE)
 endif()

@@ -2,3 +2,17 @@ corniche_add_test(NAME server_core_test
   SOURCES command_test.cpp stance_edit_test.cpp loop_test.cpp
   LIBS corniche_core
   LABELS server TIMEOUT 120)
+
+# corniche-server runs the flat walk with the whole-body controller to its end, as a user would:
+# exit status 0 and the report's acceptance figures (completion, no fall, CoM RMS against the
+# preview plan, friction-cone violations). Its own DDS domain on loopback.
+if(TARGET corniche-server)
+  add_test(NAME server_core_until_done_flat
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=assets/scenes/flat.yaml -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/flat_report.json
+            -DDOMAIN=76 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  set_tests_properties(server_core_until_done_flat PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()
