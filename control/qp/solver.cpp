@@ -293,7 +293,11 @@ struct Solver::Workspace {
   }
 
   // Adds a row during a rebuild; returns false if it is dependent on W (then it is skipped).
+  // W never holds more than n rows: n independent rows span Rⁿ, so a further row is dependent
+  // whatever its computed pivot says (on an ill-conditioned Gram factor rounding can leave a
+  // pivot far above zero_tolerance). The cap also keeps one of the n+1 slots always free.
   bool try_add(int row, int side) {
+    if (nw >= dims.n) return false;
     const int slot = free_slots.back();
     compute_m(row, side, slot);
     const double s = M.col(slot).head(dims.n).squaredNorm();
@@ -380,7 +384,7 @@ struct Solver::Workspace {
       for (int k = 0; k < nw; ++k) {
         if (rows.is_equality(W[k].row) || mustar[k] >= -dual_tol) continue;
         const double t = mu[k] / (mu[k] - mustar[k]);
-        if (t < tmin || (t == tmin && mustar[k] < mustar[block])) {
+        if (t < tmin || (t == tmin && block >= 0 && mustar[k] < mustar[block])) {
           tmin = t;
           block = k;
         }
@@ -436,7 +440,8 @@ struct Solver::Workspace {
     double mu_new = 0.0;
     for (;;) {
       const double pivot = prepare(row, slot);
-      if (pivot > settings.zero_tolerance * s) {
+      // with n rows in W the new row is in their span (see try_add): take the dependent branch
+      if (nw < dims.n && pivot > settings.zero_tolerance * s) {
         append(row, side, slot, mu_new);
         return true;
       }

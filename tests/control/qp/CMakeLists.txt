@@ -1,4 +1,6 @@
 corniche_add_test(NAME qp_solver_test SOURCES solver_test.cpp LIBS corniche_qp LABELS unit)
+corniche_add_test(NAME qp_working_set_test SOURCES working_set_test.cpp LIBS corniche_qp
+                  LABELS unit)
 corniche_add_test(NAME qp_qps_test SOURCES qps_test.cpp LIBS corniche_qp LABELS unit)
 corniche_add_test(NAME qp_no_allocation_test SOURCES no_allocation_test.cpp LIBS corniche_qp
                   LABELS unit)
