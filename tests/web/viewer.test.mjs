@@ -39,7 +39,11 @@ async function startServer() {
   }
   if (args['corniche-server']) {
     cmd = args['corniche-server'];
-    argv = ['--scene', 'carry', '--http', String(port), '--bind', '127.0.0.1', '--domain', String(100 + (process.pid % 100))];
+    // The whole-body controller cannot set up `carry` yet (its posture generator fails on the
+    // grasp stance), so the server holds the initial posture: this test is about the viewer and
+    // the shared command path, which are the same whichever controller runs.
+    argv = ['--scene', 'carry', '--controller', 'hold', '--http', String(port), '--bind', '127.0.0.1',
+      '--domain', String(100 + (process.pid % 100))];
   } else {
     cmd = args.server;
     argv = ['--web-root', args['web-root'], '--port', String(port)];
