@@ -71,6 +71,7 @@ async function waitFor(page, fn, arg, what, timeout = 20000) {
 }
 
 const server = await startServer();
+const realServer = Boolean(args['corniche-server']);
 const profile = mkdtempSync(join(tmpdir(), 'corniche-chromium-'));
 let browser;
 let status = 0;
@@ -134,7 +135,7 @@ try {
   if (inked < 20) fail(`CoM plot shows no measured curve (${inked} red pixels)`);
   console.log(`plots: ${before} -> ${after} updates, ${inked} measured-curve pixels`);
 
-  // The scene is "carry": pick up the object and expect an accepted reply.
+  // The scene is "carry": press pick up and expect exactly one reply.
   await waitFor(page, () => (window.corniche.stats.states > 0), null, 'a state');
   const scene = await page.evaluate(() => document.getElementById('simstatus').textContent);
   if (!scene.startsWith('carry')) fail(`not the carry scene: ${scene}`);
@@ -143,9 +144,22 @@ try {
   await waitFor(page, () => window.corniche.stats.lastReply !== null, null, 'a reply to pickup', 30000);
   const reply = await page.evaluate(() => window.corniche.stats.lastReply);
   console.log('pickup reply', JSON.stringify(reply));
-  if (!reply.accepted) fail(`pickup rejected: ${reply.code} ${reply.message}`);
   const shown = await page.textContent('#reply');
-  if (!shown.includes('accepted')) fail(`reply not shown: ${shown}`);
+  if (realServer) {
+    // The hold controller refuses pickups: the refusal and its reason must reach the page.
+    if (reply.accepted || reply.code !== 'wrong_state') fail(`unexpected pickup reply: ${JSON.stringify(reply)}`);
+    if (!shown.includes(reply.message)) fail(`rejection reason not shown: ${shown}`);
+  } else {
+    if (!reply.accepted) fail(`pickup rejected: ${reply.code} ${reply.message}`);
+    if (!shown.includes('accepted')) fail(`reply not shown: ${shown}`);
+  }
+  // Pause goes through the same command path and is accepted by every server.
+  await page.evaluate(() => { window.corniche.stats.lastReply = null; });
+  await page.click('#pause');
+  await waitFor(page, () => window.corniche.stats.lastReply !== null, null, 'a reply to pause', 30000);
+  const paused = await page.evaluate(() => window.corniche.stats.lastReply);
+  console.log('pause reply', JSON.stringify(paused));
+  if (!paused.accepted) fail(`pause rejected: ${paused.code} ${paused.message}`);
 
   if (args.screenshot) await page.screenshot({ path: args.screenshot, fullPage: true });
   if (consoleErrors.length) fail(`page errors: ${consoleErrors.join('; ')}`);
