@@ -2,7 +2,8 @@ corniche_add_test(NAME qp_solver_test SOURCES solver_test.cpp LIBS corniche_qp L
 corniche_add_test(NAME qp_working_set_test SOURCES working_set_test.cpp LIBS corniche_qp
                   LABELS unit)
 corniche_add_test(NAME qp_qps_test SOURCES qps_test.cpp LIBS corniche_qp LABELS unit)
-corniche_add_test(NAME qp_no_allocation_test SOURCES no_allocation_test.cpp LIBS corniche_qp
+corniche_add_test(NAME qp_no_allocation_test SOURCES no_allocation_test.cpp
+                  LIBS corniche_qp corniche_test_allocation
                   LABELS unit)
 corniche_add_test(NAME qp_tool_test SOURCES tool_test.cpp LABELS unit)
 target_compile_definitions(qp_tool_test PRIVATE CORNICHE_QP_TOOL="$<TARGET_FILE:corniche-qp>")

@@ -2,54 +2,23 @@
 // solve runs (cold, warm, failing and smaller-than-maximum problems).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
+#include <cmath>
 #include <random>
 
 #include "control/qp/solver.hpp"
 #include "tests/control/qp/random_qp.hpp"
-
-namespace {
-std::atomic<long> g_mallocs{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* malloc(size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_mallocs;
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(size_t n, size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_mallocs;
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_mallocs;
-  return __libc_realloc(p, size);
-}
+#include "tests/support/allocation_counter.hpp"
 
 namespace corniche::qp {
 namespace {
 
 long count_solve(Solver& s, const Problem& p, unsigned changed, Status* status) {
-  g_mallocs = 0;
-  g_counting = true;
-  const Result r = s.solve(p, changed);
-  g_counting = false;
-  *status = r.status;
-  return g_mallocs.load();
+  return test::allocations_during([&] { *status = s.solve(p, changed).status; });
 }
 
 TEST(NoAllocation, SolveNeverAllocates) {
   // the counter itself must see allocations, or the test proves nothing
-  g_mallocs = 0;
-  g_counting = true;
-  void* volatile probe = std::malloc(64);
-  g_counting = false;
-  std::free(probe);
-  ASSERT_EQ(g_mallocs.load(), 1);
+  ASSERT_TRUE(test::allocation_counting_works());
 
   std::mt19937 rng(4);
   const Dimensions max{480, 80, 720};
