@@ -11,6 +11,7 @@
 
 #include "server/sim/bullet_robot.hpp"
 #include "server/sim/contact_sensing.hpp"
+#include "server/sim/contact_solver.hpp"
 #include "server/sim/environment.hpp"
 
 namespace corniche::sim {
@@ -134,7 +135,10 @@ struct World::Impl {
     config->setConvexConvexMultipointIterations();
     dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
-    solver = std::make_unique<btMultiBodyConstraintSolver>();
+    if (opt.shared_contact_basis)
+      solver = std::make_unique<RobotContactSolver>();
+    else
+      solver = std::make_unique<btMultiBodyConstraintSolver>();
     world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                        solver.get(), config.get());
     world->setGravity(to_bt(scene.gravity));

@@ -35,6 +35,10 @@ struct WorldOptions {
   bool joint_limits = true;        ///< Bullet joint-limit constraints on bounded joints
   double contact_threshold = 1.0;  ///< N: a surface is "in contact" above this normal force
   double contact_erp = 0.2;        ///< contact penetration correction per step (Bullet erp2)
+  /// Contact rows of a robot link with several points share one six-column M^-1 J^T basis
+  /// (contact_solver.hpp: same rows as Bullet's, fewer articulated-body solves); false = the
+  /// stock btMultiBodyConstraintSolver (kept as the reference in tests and benchmarks).
+  bool shared_contact_basis = true;
 };
 
 /// Measured contact at one robot contact surface (from Bullet's contact manifolds).

@@ -8,3 +8,5 @@ corniche_add_test(NAME sim_determinism_test SOURCES determinism_test.cpp LIBS co
 corniche_add_test(NAME sim_jvrc_test SOURCES jvrc_test.cpp LIBS corniche_sim LABELS unit)
 corniche_add_test(NAME sim_actuation_test SOURCES actuation_test.cpp
                   LIBS corniche_sim corniche_test_allocation LABELS unit)
+corniche_add_test(NAME sim_contact_solver_test SOURCES contact_solver_test.cpp LIBS corniche_sim
+  LABELS unit)
