@@ -3,6 +3,7 @@ add_library(corniche_qp
   problem.cpp
   kkt.cpp
   solver.cpp
+  condensed_factor.cpp
   detail/cholesky.cpp
   detail/gram_ldl.cpp
   detail/rows.cpp

@@ -88,6 +88,14 @@ struct Solver::Workspace {
   Eigen::MatrixXd H_last, A_last, Aeq_last;
   bool factor_valid = false;
   bool structure_valid = false;
+  // Where L comes from: the Cholesky of problem.H, or a caller's factor (solve_factored). With
+  // an upper factor F (H = F Fᵀ), m_k = F⁻¹a_k is supported on the columns up to a_k's last
+  // non-zero, with a lower one from its first: the triangular solves and the Gram products
+  // only run over that support.
+  enum class Source { Own, GivenLower, GivenUpper } source = Source::Own;
+  bool upper() const { return source == Source::GivenUpper; }
+  int sup_lo(int row) const { return upper() ? 0 : rows.first(row); }
+  int sup_hi(int row) const { return upper() ? rows.last(row) + 1 : dims.n; }
   bool proximal = false;
   double eps = 0.0;
   double h_scale = 1.0;
@@ -132,12 +140,13 @@ struct Solver::Workspace {
   }
 
   // ---- validation -------------------------------------------------------------------------
-  const char* validate(const Problem& p, unsigned changed) {
+  const char* validate(const Problem& p, unsigned changed, bool check_h) {
     const Dimensions d = p.dimensions();
     if (d.n > max.n || d.n_eq > max.n_eq || d.n_ineq > max.n_ineq)
       return say("dimensions (n %d, n_eq %d, n_ineq %d) exceed the solver's maximum (%d, %d, %d)",
                  d.n, d.n_eq, d.n_ineq, max.n, max.n_eq, max.n_ineq);
-    if (p.H.rows() != d.n || p.H.cols() != d.n) return say("H is not n x n (n = %d)", d.n);
+    if (check_h && (p.H.rows() != d.n || p.H.cols() != d.n))
+      return say("H is not n x n (n = %d)", d.n);
     if (p.A_eq.rows() != d.n_eq || p.A_eq.cols() != d.n)
       return say("A_eq is not n_eq x n (%d x %d)", d.n_eq, d.n);
     if (p.A.rows() != d.n_ineq || p.A.cols() != d.n)
@@ -145,7 +154,7 @@ struct Solver::Workspace {
     if (p.u.size() != d.n_ineq) return say("u has size %d, l has %d", int(p.u.size()), d.n_ineq);
     if (p.lb.size() != d.n || p.ub.size() != d.n) return say("lb or ub is not of size n = %d", d.n);
     int br = 0, bc = 0;
-    if (changed & UpdateHessian) {
+    if (check_h && (changed & UpdateHessian)) {
       for (int c = 0; c < d.n; ++c)
         for (int r2 = c; r2 < d.n; ++r2)
           if (!std::isfinite(p.H(r2, c))) return say("H(%d, %d) is not finite", r2, c);
@@ -242,9 +251,64 @@ struct Solver::Workspace {
     auto m = M.col(slot).head(n);
     m.setZero();
     rows.axpy(row, static_cast<double>(side), m.data());
-    const int f = rows.first(row);
-    if (f < n)
-      L.block(f, f, n - f, n - f).triangularView<Eigen::Lower>().solveInPlace(m.segment(f, n - f));
+    const int lo = sup_lo(row), hi = sup_hi(row);
+    if (hi <= lo) return;
+    if (upper())
+      L.topLeftCorner(hi, hi).triangularView<Eigen::Upper>().solveInPlace(m.head(hi));
+    else
+      L.block(lo, lo, n - lo, n - lo)
+          .triangularView<Eigen::Lower>()
+          .solveInPlace(m.segment(lo, n - lo));
+  }
+
+  // y ← F⁻¹ y and y ← F⁻ᵀ y (y of size n) for the factor in L.
+  void forward_solve(Eigen::Ref<Eigen::VectorXd> y) const {
+    const int n = dims.n;
+    if (upper())
+      L.topLeftCorner(n, n).triangularView<Eigen::Upper>().solveInPlace(y);
+    else
+      L.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(y);
+  }
+  void back_solve(Eigen::Ref<Eigen::VectorXd> y) const {
+    const int n = dims.n;
+    if (upper())
+      L.topLeftCorner(n, n).triangularView<Eigen::Upper>().adjoint().solveInPlace(y);
+    else
+      L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(y);
+  }
+
+  // ½‖Fᵀx‖² + gᵀx from the caller's factor, column by column (no temporary).
+  double factored_objective(const Problem& p) const {
+    const int n = dims.n;
+    double quad = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double fx = upper() ? L.col(j).head(j + 1).dot(x_out.head(j + 1))
+                                : L.col(j).segment(j, n - j).dot(x_out.segment(j, n - j));
+      quad += fx * fx;
+    }
+    return 0.5 * quad + p.g.dot(x_out.head(n));
+  }
+
+  // Copies a caller's factor into L; returns a message if it is not usable.
+  const char* load_factor(const Eigen::Ref<const Eigen::MatrixXd>& F, Triangle triangle) {
+    const int n = dims.n;
+    if (F.rows() != n || F.cols() != n) return say("factor is not n x n (n = %d)", n);
+    const bool up = triangle == Triangle::Upper;
+    double dmax = 0.0;
+    for (int c = 0; c < n; ++c) {
+      const int lo = up ? 0 : c, len = up ? c + 1 : n - c;
+      if (!F.col(c).segment(lo, len).allFinite()) return say("factor column %d is not finite", c);
+      L.col(c).segment(lo, len) = F.col(c).segment(lo, len);
+      dmax = std::max(dmax, std::abs(F(c, c)));
+    }
+    for (int c = 0; c < n; ++c)
+      if (!(F(c, c) > 1e-8 * dmax))
+        return say("factor diagonal %d = %g is not positive (relative to %g)", c, F(c, c), dmax);
+    source = up ? Source::GivenUpper : Source::GivenLower;
+    proximal = false;
+    eps = 0.0;
+    h_scale = 1.0;
+    return nullptr;
   }
 
   double compute_d(const Entry& e) const {
@@ -256,8 +320,9 @@ struct Solver::Workspace {
     const int n = dims.n;
     auto m = M.col(slot).head(n);
     for (int k = 0; k < nw; ++k) {
-      const int f = std::max(rows.first(row), rows.first(W[k].row));
-      r[k] = f < n ? M.col(W[k].slot).segment(f, n - f).dot(m.segment(f, n - f)) : 0.0;
+      const int lo = std::max(sup_lo(row), sup_lo(W[k].row));
+      const int hi = std::min(sup_hi(row), sup_hi(W[k].row));
+      r[k] = hi > lo ? M.col(W[k].slot).segment(lo, hi - lo).dot(m.segment(lo, hi - lo)) : 0.0;
     }
     return gram.prepare(r.data(), m.squaredNorm());
   }
@@ -333,10 +398,10 @@ struct Solver::Workspace {
     auto vv = v.head(n);
     vv.setZero();
     for (int k = 0; k < nw; ++k) {
-      const int f = rows.first(W[k].row);
-      vv.segment(f, n - f).noalias() -= mu[k] * M.col(W[k].slot).segment(f, n - f);
+      const int lo = sup_lo(W[k].row), len = sup_hi(W[k].row) - lo;
+      if (len > 0) vv.segment(lo, len).noalias() -= mu[k] * M.col(W[k].slot).segment(lo, len);
     }
-    L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(vv);
+    back_solve(vv);
     x.head(n) = xu.head(n) + vv;
   }
 
@@ -422,11 +487,11 @@ struct Solver::Workspace {
     auto vv = v.head(n);
     vv.setZero();
     for (int k = 0; k < nw; ++k) {
-      const int f = rows.first(W[k].row);
-      vv.segment(f, n - f).noalias() += mustar[k] * M.col(W[k].slot).segment(f, n - f);
+      const int lo = sup_lo(W[k].row), len = sup_hi(W[k].row) - lo;
+      if (len > 0) vv.segment(lo, len).noalias() += mustar[k] * M.col(W[k].slot).segment(lo, len);
       mu[k] -= mustar[k];
     }
-    L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(vv);
+    back_solve(vv);
     x.head(n) += vv;
   }
 
@@ -476,9 +541,8 @@ struct Solver::Workspace {
     const int n = dims.n;
     auto xuu = xu.head(n);
     xuu = -g_eff.head(n);
-    auto Lb = L.topLeftCorner(n, n);
-    Lb.triangularView<Eigen::Lower>().solveInPlace(xuu);
-    Lb.triangularView<Eigen::Lower>().adjoint().solveInPlace(xuu);
+    forward_solve(xuu);
+    back_solve(xuu);
     for (int k = 0; k < nw; ++k) dW[k] = compute_d(W[k]);
     for (int k = 0; k < nw; ++k) mu[k] = 0.0;
   }
@@ -584,6 +648,17 @@ Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
 
 Result Solver::solve(const Problem& problem, unsigned changed) {
+  return solve_impl(problem, nullptr, Triangle::Lower, changed);
+}
+
+Result Solver::solve_factored(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& F,
+                              Triangle triangle, unsigned changed) {
+  return solve_impl(problem, &F, triangle, changed);
+}
+
+Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>* F,
+                          Triangle triangle, unsigned changed) {
+  using Source = Workspace::Source;
   const auto t0 = std::chrono::steady_clock::now();
   Workspace& w = *w_;
   Result res;
@@ -597,11 +672,14 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
   };
 
   const Dimensions d = problem.dimensions();
+  const Source source =
+      F == nullptr ? Source::Own
+                   : (triangle == Triangle::Upper ? Source::GivenUpper : Source::GivenLower);
   const bool was_valid = w.factor_valid && w.structure_valid && d.n == w.dims.n &&
-                         d.n_eq == w.dims.n_eq && d.n_ineq == w.dims.n_ineq;
+                         d.n_eq == w.dims.n_eq && d.n_ineq == w.dims.n_ineq && w.source == source;
   if (!was_valid) changed = UpdateAll;
   w.iterations = 0;
-  if (const char* bad = w.validate(problem, changed)) {
+  if (const char* bad = w.validate(problem, changed, F == nullptr)) {
     w.factor_valid = w.structure_valid = w.ws_valid = false;
     return finish(Status::InvalidInput, bad);
   }
@@ -616,7 +694,7 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
   // declared changes whose data are in fact identical keep the factor and the working set
   if ((changed & UpdateConstraints) && was_valid && w.same_constraints(problem))
     changed &= ~unsigned(UpdateConstraints);
-  if ((changed & UpdateHessian) && was_valid && w.same_hessian(problem))
+  if ((changed & UpdateHessian) && was_valid && source == Source::Own && w.same_hessian(problem))
     changed &= ~unsigned(UpdateHessian);
   if (changed & UpdateConstraints) {
     w.rows.set_matrices(problem);
@@ -625,7 +703,16 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
     w.structure_valid = true;
     w.ws_valid = false;
   }
-  if (changed & UpdateHessian) {
+  if ((changed & UpdateHessian) && F != nullptr) {
+    w.ws_valid = false;
+    w.factor_valid = false;
+    if (const char* bad = w.load_factor(*F, triangle)) {
+      w.structure_valid = false;
+      return finish(Status::InvalidInput, bad);
+    }
+    w.factor_valid = true;
+  } else if (changed & UpdateHessian) {
+    w.source = Source::Own;
     for (int c = 0; c < n; ++c)
       w.H_last.col(c).segment(c, n - c) = problem.H.col(c).segment(c, n - c);
     w.ws_valid = false;
@@ -677,7 +764,8 @@ Result Solver::solve(const Problem& problem, unsigned changed) {
     w.say("numerical breakdown: the iterate became non-finite");
   }
   w.write_outputs();
-  res.objective = objective(problem, w.x_out.head(n));
+  res.objective =
+      source == Source::Own ? objective(problem, w.x_out.head(n)) : w.factored_objective(problem);
   return finish(s, s == Status::Optimal ? "optimal" : w.msg.data());
 }
 

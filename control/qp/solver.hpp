@@ -77,6 +77,9 @@ struct Result {
   const char* message = "";
 };
 
+/// Which triangle of a caller-supplied Hessian factor F (H = F Fᵀ) holds it.
+enum class Triangle { Lower, Upper };
+
 /// Where a constraint row stands in the working set.
 enum class RowState : signed char { Inactive = 0, Lower = -1, Upper = 1 };
 
@@ -96,6 +99,15 @@ class Solver {
   /// H or A flagged as changed but bitwise equal to the last solve's are detected (one
   /// comparison) and keep the factor and the working set.
   Result solve(const Problem& problem, unsigned changed = UpdateAll);
+
+  /// Solves `problem` with its Hessian given as a triangular factor, H = F Fᵀ (F n x n, only
+  /// its `triangle` read, positive diagonal), for callers that know H's structure and factor
+  /// it faster than a dense Cholesky (qp::CondensedFactor gives F upper for a condensed MPC in
+  /// O(K² nu² nx) instead of O(K³ nu³)). problem.H is not read (objective = ½‖Fᵀx‖² + gᵀx).
+  /// UpdateHessian in `changed` means F changed; it is taken as said (no comparison). F must
+  /// be invertible: semidefinite problems need solve(). Never allocates, never throws.
+  Result solve_factored(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& factor,
+                        Triangle triangle, unsigned changed = UpdateAll);
 
   /// Solution (n of the last problem). After a failure: the last iterate, finite.
   Eigen::Map<const Eigen::VectorXd> x() const;
@@ -126,6 +138,8 @@ class Solver {
  private:
   struct Workspace;
   std::unique_ptr<Workspace> w_;
+  Result solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>* factor,
+                    Triangle triangle, unsigned changed);
 };
 
 /// KKT residuals of a candidate solution, each relative (divided by the scale of its terms).

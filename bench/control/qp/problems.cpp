@@ -227,6 +227,12 @@ Sequence multi_contact_preview(int contacts, int cycles) {
 
   Sequence s;
   s.changed = UpdateVectors;
+  for (int k = 0; k < K; ++k) {
+    s.mpc_A.push_back(Ad);
+    s.mpc_B.push_back(Bd);
+    s.mpc_W.push_back(wx.segment(k * nx, nx).asDiagonal());
+    s.mpc_R.push_back(wu.segment(k * nu, nu).asDiagonal());
+  }
   for (int t = 0; t < cycles; ++t) {
     // the CoM reference sways and the measured state wanders between replans
     const double phase = 0.1 * t;

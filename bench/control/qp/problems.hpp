@@ -12,6 +12,9 @@ namespace corniche::qp::bench {
 struct Sequence {
   std::vector<Problem> problems;
   unsigned changed = UpdateAll;  ///< Update mask valid from one problem to the next
+  /// For the preview family, the MPC behind H = Ψᵀ diag(W) Ψ + diag(R) (per stage: A_k, B_k,
+  /// W_k on x_{k+1}, R_k on u_k), for qp::CondensedFactor. Empty for the other families.
+  std::vector<Eigen::MatrixXd> mpc_A, mpc_B, mpc_W, mpc_R;
 };
 
 /// LIPM walking MPC (Wieber 2006): 16 jerk samples of 0.1 s, ZMP bounds as 16 two-sided rows

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bench/control/qp/problems.hpp"
+#include "control/qp/condensed_factor.hpp"
 #include "control/qp/solver.hpp"
 #ifdef CORNICHE_HAVE_IPOPT
 #include "control/qp/reference/ipopt_reference.hpp"
@@ -87,6 +88,64 @@ void BM_Warm(benchmark::State& state, const std::string& name, HessianMode mode)
   state.counters["failures"] = double(failures);
 }
 
+// warm with a new H every cycle, as BM_Warm/New, but through the structure: the factor of
+// H = ΨᵀWΨ + R comes from the Riccati recursion (CondensedFactor, timed) and the solve is
+// solve_factored. Checked once against the dense solve of the same sequence (x_rel_diff).
+void BM_WarmRiccati(benchmark::State& state, const std::string& name) {
+  const Sequence& base = family(name);
+  Sequence seq = base;
+  for (size_t t = 0; t < seq.problems.size(); ++t)
+    seq.problems[t].H *= 1.0 + 1e-3 * std::sin(double(t));
+  const int K = static_cast<int>(base.mpc_A.size());
+  const int nx = static_cast<int>(base.mpc_A[0].rows()),
+            nu = static_cast<int>(base.mpc_B[0].cols());
+  CondensedFactor cf(K, nx, nu);
+  cf.A = base.mpc_A;
+  cf.B = base.mpc_B;
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(K * nu, K * nu);
+  auto load = [&](size_t t) {  // the new H of cycle t: W and R scaled as H is
+    const double scale = 1.0 + 1e-3 * std::sin(double(t));
+    for (int k = 0; k < K; ++k) {
+      cf.W[k] = scale * base.mpc_W[k];
+      cf.R[k] = scale * base.mpc_R[k];
+    }
+  };
+  double x_diff = 0.0;
+  {
+    Solver dense(seq.problems[0].dimensions()), structured(seq.problems[0].dimensions());
+    for (size_t t = 0; t < seq.problems.size(); ++t) {
+      load(t);
+      cf.compute(F);
+      dense.solve(seq.problems[t]);
+      structured.solve_factored(seq.problems[t], F, Triangle::Upper);
+      x_diff = std::max(x_diff, (structured.x() - dense.x()).lpNorm<Eigen::Infinity>() /
+                                    std::max(1.0, dense.x().lpNorm<Eigen::Infinity>()));
+    }
+  }
+  Solver solver(seq.problems[0].dimensions());
+  load(seq.problems.size() - 1);
+  cf.compute(F);
+  solver.solve_factored(seq.problems.back(), F, Triangle::Upper);
+  size_t i = 0;
+  long iters = 0, solves = 0, failures = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    load(i);
+    state.ResumeTiming();
+    failures += cf.compute(F) >= 0;
+    const Result r = solver.solve_factored(
+        seq.problems[i], F, Triangle::Upper,
+        i == 0 ? unsigned(UpdateAll) : unsigned(UpdateHessian | UpdateVectors));
+    iters += r.iterations;
+    failures += r.status != Status::Optimal;
+    ++solves;
+    i = (i + 1) % seq.problems.size();
+  }
+  state.counters["iters"] = double(iters) / double(solves);
+  state.counters["failures"] = double(failures);
+  state.counters["x_rel_diff"] = x_diff;
+}
+
 #ifdef CORNICHE_HAVE_IPOPT
 void BM_Ipopt(benchmark::State& state, const std::string& name) {
   const Sequence& seq = family(name);
@@ -133,6 +192,9 @@ void register_all() {
                                    HessianMode::New)
           ->Unit(benchmark::kMillisecond);
     }
+    if (!family(n).mpc_A.empty())
+      benchmark::RegisterBenchmark((n + "/corniche_warm_new_H_riccati").c_str(), BM_WarmRiccati, n)
+          ->Unit(benchmark::kMillisecond);
 #ifdef CORNICHE_HAVE_IPOPT
     benchmark::RegisterBenchmark((n + "/ipopt").c_str(), BM_Ipopt, n)
         ->Unit(benchmark::kMillisecond);

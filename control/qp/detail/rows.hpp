@@ -32,6 +32,8 @@ class RowTable {
   double norm(int r) const { return norm_[r]; }
   /// Index of the first non-zero column of a_r (n if the row is zero).
   int first(int r) const { return first_[r]; }
+  /// Index of the last non-zero column of a_r (-1 if the row is zero).
+  int last(int r) const { return last_[r]; }
 
   /// a_r · x (x of size ≥ n).
   double dot(int r, const double* x) const {
@@ -56,7 +58,7 @@ class RowTable {
   std::vector<int> start_;  // (n_ineq + n_eq + 1) CSR row starts of the general rows
   std::vector<int> col_;    // (nnz) column indices
   std::vector<double> val_;
-  std::vector<int> first_;          // (rows)
+  std::vector<int> first_, last_;   // (rows)
   Eigen::VectorXd norm_, lo_, hi_;  // (rows)
 };
 

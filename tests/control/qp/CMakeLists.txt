@@ -12,3 +12,5 @@ if(TARGET corniche_qp_reference)
   corniche_add_test(NAME qp_ipopt_crosscheck_test SOURCES ipopt_crosscheck_test.cpp
                     LIBS corniche_qp_reference LABELS unit)
 endif()
+corniche_add_test(NAME qp_condensed_factor_test SOURCES condensed_factor_test.cpp LIBS corniche_qp
+                  LABELS unit)

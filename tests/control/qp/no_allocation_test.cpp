@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "control/qp/condensed_factor.hpp"
 #include "control/qp/solver.hpp"
 #include "tests/control/qp/random_qp.hpp"
 #include "tests/support/allocation_counter.hpp"
@@ -48,6 +49,45 @@ TEST(NoAllocation, SolveNeverAllocates) {
   lp.l << -1;
   lp.lb.setConstant(-1);
   EXPECT_EQ(count_solve(s, lp, UpdateAll, &st), 0);
+  EXPECT_EQ(st, Status::Optimal);
+}
+
+TEST(NoAllocation, CondensedFactorAndSolveFactoredNeverAllocate) {
+  ASSERT_TRUE(test::allocation_counting_works());
+  std::mt19937 rng(5);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int K = 20, nx = 6, nu = 24, n = K * nu;
+  CondensedFactor cf(K, nx, nu);
+  for (int k = 0; k < K; ++k) {
+    cf.A[k] = Eigen::MatrixXd::Identity(nx, nx) +
+              0.1 * Eigen::MatrixXd::NullaryExpr(nx, nx, [&] { return N(rng); });
+    cf.B[k] = Eigen::MatrixXd::NullaryExpr(nx, nu, [&] { return N(rng); });
+    cf.W[k] = Eigen::MatrixXd::Identity(nx, nx);
+    cf.R[k] = 1e-3 * Eigen::MatrixXd::Identity(nu, nu);
+  }
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
+  int bad = 0;
+  EXPECT_EQ(test::allocations_during([&] { bad = cf.compute(F); }), 0);
+  ASSERT_EQ(bad, -1);
+  Problem p({n, K, 2 * n});
+  for (int i = 0; i < n; ++i) {
+    p.g[i] = N(rng);
+    p.A(2 * i, i) = 1.0, p.u[2 * i] = 0.1;
+    p.A(2 * i + 1, i) = 1.0, p.A(2 * i + 1, (i + 7) % n) = 0.5, p.l[2 * i + 1] = -0.1;
+  }
+  for (int k = 0; k < K; ++k) p.A_eq.block(k, k * nu, 1, nu).setOnes();
+  Solver s(p.dimensions());
+  Status st;
+  auto solve = [&](unsigned changed) {
+    return test::allocations_during(
+        [&] { st = s.solve_factored(p, F, Triangle::Upper, changed).status; });
+  };
+  EXPECT_EQ(solve(UpdateAll), 0) << "cold";
+  EXPECT_EQ(st, Status::Optimal);
+  p.g *= 1.1;
+  EXPECT_EQ(solve(UpdateVectors), 0) << "warm";
+  EXPECT_EQ(st, Status::Optimal);
+  EXPECT_EQ(solve(UpdateHessian | UpdateVectors), 0) << "warm, new factor";
   EXPECT_EQ(st, Status::Optimal);
 }
 

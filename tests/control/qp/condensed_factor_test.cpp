@@ -1,0 +1,190 @@
+// The Riccati factor of a condensed MPC Hessian (CondensedFactor) against the Hessian formed
+// explicitly from the prediction matrix Ψ, and Solver::solve_factored against Solver::solve
+// (dense Cholesky of the formed H) and the KKT certificate on MPC-shaped QPs.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "control/qp/condensed_factor.hpp"
+#include "control/qp/solver.hpp"
+
+namespace corniche::qp {
+namespace {
+
+// A random time-varying MPC: K stages, nx states, nu controls, weights W_k (PSD, not diagonal)
+// and R_k (SPD, not diagonal), plus an explicit H = Ψᵀ diag(W) Ψ + diag(R) formed from Ψ.
+struct Mpc {
+  Mpc(int K, int nx, int nu, std::mt19937& rng) : cf(K, nx, nu), H(K * nu, K * nu) {
+    std::normal_distribution<double> N(0.0, 1.0);
+    for (int k = 0; k < K; ++k) {
+      cf.A[k] = Eigen::MatrixXd::Identity(nx, nx) +
+                0.3 * Eigen::MatrixXd::NullaryExpr(nx, nx, [&] { return N(rng); });
+      cf.B[k] = Eigen::MatrixXd::NullaryExpr(nx, nu, [&] { return N(rng); });
+      const Eigen::MatrixXd w = Eigen::MatrixXd::NullaryExpr(nx, nx, [&] { return N(rng); });
+      cf.W[k] = w * w.transpose();
+      const Eigen::MatrixXd r = Eigen::MatrixXd::NullaryExpr(nu, nu, [&] { return N(rng); });
+      cf.R[k] = 1e-2 * (r * r.transpose() + Eigen::MatrixXd::Identity(nu, nu));
+    }
+    // Ψ: x_{k+1} = Σ_{i≤k} A_k ⋯ A_{i+1} B_i u_i
+    Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(K * nx, K * nu);
+    for (int k = 0; k < K; ++k)
+      for (int i = 0; i <= k; ++i) {
+        Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(nx, nx);
+        for (int j = i + 1; j <= k; ++j) Phi = cf.A[j] * Phi;
+        Psi.block(k * nx, i * nu, nx, nu) = Phi * cf.B[i];
+      }
+    Eigen::MatrixXd Wd = Eigen::MatrixXd::Zero(K * nx, K * nx);
+    Eigen::MatrixXd Rd = Eigen::MatrixXd::Zero(K * nu, K * nu);
+    for (int k = 0; k < K; ++k) {
+      Wd.block(k * nx, k * nx, nx, nx) = cf.W[k];
+      Rd.block(k * nu, k * nu, nu, nu) = cf.R[k];
+    }
+    H = Psi.transpose() * Wd * Psi + Rd;
+    H = 0.5 * (H + H.transpose());
+  }
+  CondensedFactor cf;
+  Eigen::MatrixXd H;
+};
+
+TEST(CondensedFactor, EqualsTheFormedHessian) {
+  std::mt19937 rng(11);
+  for (const auto& [K, nx, nu] : {std::tuple{1, 6, 12}, {5, 6, 12}, {12, 6, 24}, {8, 9, 6}}) {
+    Mpc mpc(K, nx, nu, rng);
+    const int n = K * nu;
+    Eigen::MatrixXd F = Eigen::MatrixXd::Constant(n, n, NAN);
+    ASSERT_EQ(mpc.cf.compute(F), -1);
+    const Eigen::MatrixXd Fu = F.triangularView<Eigen::Upper>();
+    EXPECT_TRUE(Fu.allFinite());
+    EXPECT_GT(Fu.diagonal().minCoeff(), 0.0);
+    const double err = (Fu * Fu.transpose() - mpc.H).cwiseAbs().maxCoeff();
+    EXPECT_LE(err, 1e-11 * mpc.H.cwiseAbs().maxCoeff())
+        << "K " << K << " nx " << nx << " nu " << nu;
+  }
+}
+
+TEST(CondensedFactor, ReportsAStageThatIsNotPositiveDefinite) {
+  std::mt19937 rng(12);
+  Mpc mpc(4, 6, 6, rng);
+  mpc.cf.W[3].setZero();  // nothing weights u_3 but R_3
+  mpc.cf.R[3] = -Eigen::MatrixXd::Identity(6, 6);
+  Eigen::MatrixXd F(24, 24);
+  EXPECT_EQ(mpc.cf.compute(F), 3);
+}
+
+// An MPC-shaped QP: friction-pyramid-like rows on each stage, one equality per stage, bounds.
+Problem mpc_problem(const Mpc& mpc, std::mt19937& rng) {
+  const int K = mpc.cf.stages(), nu = mpc.cf.controls(), n = K * nu;
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int rows_per = 6;
+  Problem p({n, K, K * rows_per});
+  p.H = mpc.H;
+  for (int i = 0; i < n; ++i) p.g[i] = 3.0 * N(rng);
+  for (int k = 0; k < K; ++k) {
+    for (int r = 0; r < rows_per; ++r) {
+      const int row = k * rows_per + r;
+      for (int c = 0; c < nu; ++c) p.A(row, k * nu + c) = (c + r) % 3 == 0 ? N(rng) : 0.0;
+      p.u[row] = 0.2 + std::abs(N(rng));
+      if (r % 2) p.l[row] = -p.u[row];
+    }
+    p.A_eq.block(k, k * nu, 1, nu).setOnes();
+    p.b_eq[k] = 0.5 * N(rng);
+  }
+  for (int i = 0; i < n; ++i) {
+    p.lb[i] = -0.5 - std::abs(N(rng));
+    if (i % 4 == 0) p.ub[i] = 0.3;
+  }
+  return p;
+}
+
+TEST(SolveFactored, SameOptimumAsTheDenseSolve) {
+  std::mt19937 rng(13);
+  for (const auto& [K, nx, nu] : {std::tuple{6, 6, 12}, {20, 6, 12}, {10, 9, 18}}) {
+    Mpc mpc(K, nx, nu, rng);
+    const int n = K * nu;
+    Eigen::MatrixXd F(n, n);
+    ASSERT_EQ(mpc.cf.compute(F), -1);
+    for (int trial = 0; trial < 3; ++trial) {
+      const Problem p = mpc_problem(mpc, rng);
+      Solver dense(p.dimensions()), structured(p.dimensions());
+      const Result rd = dense.solve(p);
+      const Result rs = structured.solve_factored(p, F, Triangle::Upper);
+      ASSERT_EQ(rd.status, Status::Optimal) << rd.message;
+      ASSERT_EQ(rs.status, Status::Optimal) << rs.message;
+      const double scale = 1.0 + dense.x().lpNorm<Eigen::Infinity>();
+      EXPECT_LE((structured.x() - dense.x()).lpNorm<Eigen::Infinity>(), 1e-8 * scale);
+      EXPECT_NEAR(rs.objective, rd.objective, 1e-9 * (1.0 + std::abs(rd.objective)));
+      // independent certificate: KKT residuals of the factored solve on the formed H
+      const KktResiduals kkt = kkt_residuals(p, structured.x(), structured.y_eq(),
+                                             structured.y_ineq(), structured.y_bounds());
+      EXPECT_LE(kkt.max(), 1e-9) << "stat " << kkt.stationarity << " primal "
+                                 << kkt.primal_feasibility << " compl " << kkt.complementarity;
+    }
+  }
+}
+
+TEST(SolveFactored, LowerFactorAndWarmStartWithANewFactor) {
+  std::mt19937 rng(14);
+  Mpc a(10, 6, 12, rng), b(10, 6, 12, rng);
+  const int n = 120;
+  Eigen::MatrixXd Fa(n, n), Fb(n, n);
+  ASSERT_EQ(a.cf.compute(Fa), -1);
+  ASSERT_EQ(b.cf.compute(Fb), -1);
+  Problem p = mpc_problem(a, rng);
+  // a lower factor (here the dense Cholesky) gives the same as solve()
+  const Eigen::MatrixXd La = Eigen::LLT<Eigen::MatrixXd>(a.H).matrixL();
+  Solver ref(p.dimensions()), lower(p.dimensions());
+  ASSERT_EQ(ref.solve(p).status, Status::Optimal);
+  ASSERT_EQ(lower.solve_factored(p, La, Triangle::Lower).status, Status::Optimal);
+  EXPECT_LE((lower.x() - ref.x()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + ref.x().norm()));
+
+  // warm: solve with Fa, then a new factor Fb (and its H) with new vectors: as a cold solve
+  Solver warm(p.dimensions());
+  ASSERT_EQ(warm.solve_factored(p, Fa, Triangle::Upper).status, Status::Optimal);
+  const int cold_iterations = warm.solve_factored(p, Fa, Triangle::Upper, UpdateVectors).iterations;
+  EXPECT_EQ(cold_iterations, 0);  // same problem again: the working set is already optimal
+  p.H = b.H;
+  p.g *= 0.9;
+  const Result rw = warm.solve_factored(p, Fb, Triangle::Upper, UpdateHessian | UpdateVectors);
+  Solver cold(p.dimensions());
+  cold.settings().warm_start = false;
+  const Result rc = cold.solve(p);
+  ASSERT_EQ(rw.status, Status::Optimal);
+  ASSERT_EQ(rc.status, Status::Optimal);
+  EXPECT_LE((warm.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + cold.x().norm()));
+  EXPECT_LT(rw.iterations, rc.iterations);
+  // switching back to solve() on the same solver re-factorises from p.H
+  const Result rd = warm.solve(p, UpdateVectors);
+  ASSERT_EQ(rd.status, Status::Optimal);
+  EXPECT_LE((warm.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + cold.x().norm()));
+}
+
+TEST(SolveFactored, RejectsABadFactor) {
+  std::mt19937 rng(15);
+  Mpc mpc(3, 6, 6, rng);
+  Eigen::MatrixXd F(18, 18);
+  ASSERT_EQ(mpc.cf.compute(F), -1);
+  const Problem p = mpc_problem(mpc, rng);
+  Solver s(p.dimensions());
+  Eigen::MatrixXd bad = F;
+  bad(2, 7) = NAN;
+  Result r = s.solve_factored(p, bad, Triangle::Upper);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_NE(std::string(r.message).find("column 7"), std::string::npos) << r.message;
+  bad = F;
+  bad(5, 5) = 0.0;
+  r = s.solve_factored(p, bad, Triangle::Upper);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_NE(std::string(r.message).find("diagonal 5"), std::string::npos) << r.message;
+  r = s.solve_factored(p, F.topLeftCorner(12, 12), Triangle::Upper);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  // the lower triangle of the upper factor is garbage: it must not be read
+  Eigen::MatrixXd junk = F;
+  junk.triangularView<Eigen::StrictlyLower>().setConstant(NAN);
+  r = s.solve_factored(p, junk, Triangle::Upper);
+  EXPECT_EQ(r.status, Status::Optimal) << r.message;
+}
+
+}  // namespace
+}  // namespace corniche::qp
