@@ -28,6 +28,8 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
 
   /// Links whose rows used the shared basis in the last step (for benchmarks and tests).
   int basis_links() const { return basis_links_; }
+  /// Rows of multibody constraints (joint limits) in the last step.
+  int constraint_rows() const { return m_multiBodyNonContactConstraints.size(); }
   /// Articulated-body solves done for contact rows in the last step.
   int contact_solves() const { return solves_; }
 

@@ -13,6 +13,7 @@
 #include "server/sim/contact_sensing.hpp"
 #include "server/sim/contact_solver.hpp"
 #include "server/sim/environment.hpp"
+#include "server/sim/near_phase.hpp"
 
 namespace corniche::sim {
 namespace {
@@ -134,6 +135,7 @@ struct World::Impl {
     config->setPlaneConvexMultipointIterations();
     config->setConvexConvexMultipointIterations();
     dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+    if (opt.skip_far_plane_pairs) dispatcher->setNearCallback(&skip_far_plane_pairs);
     broadphase = std::make_unique<btDbvtBroadphase>();
     if (opt.shared_contact_basis)
       solver = std::make_unique<RobotContactSolver>();
@@ -295,6 +297,20 @@ double World::time() const {
 }
 long World::steps() const {
   return impl_->steps;
+}
+StepStats World::last_step_stats() const {
+  StepStats st;
+  btCollisionDispatcher& d = *impl_->dispatcher;
+  st.manifolds = d.getNumManifolds();
+  for (int k = 0; k < st.manifolds; ++k)
+    st.contact_points += d.getManifoldByIndexInternal(k)->getNumContacts();
+  st.constraint_rows = -1;
+  if (const auto* s = dynamic_cast<const RobotContactSolver*>(impl_->solver.get())) {
+    st.constraint_rows = s->constraint_rows();
+    st.contact_solves = s->contact_solves();
+  }
+  st.solver_iterations = impl_->solver->m_analyticsData.m_numIterationsUsed;
+  return st;
 }
 const WorldOptions& World::options() const {
   return impl_->opt;

@@ -39,6 +39,8 @@ struct WorldOptions {
   /// (contact_solver.hpp: same rows as Bullet's, fewer articulated-body solves); false = the
   /// stock btMultiBodyConstraintSolver (kept as the reference in tests and benchmarks).
   bool shared_contact_basis = true;
+  /// Skip the narrow phase of bodies far above a plane (near_phase.hpp: same contacts).
+  bool skip_far_plane_pairs = true;
 };
 
 /// Measured contact at one robot contact surface (from Bullet's contact manifolds).
@@ -61,6 +63,15 @@ struct ObjectState {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();      ///< world pose of the box centre
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< (3) world, m/s
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< (3) world, rad/s
+};
+
+/// What the last physics step solved (for benchmarks and tests; computed on request).
+struct StepStats {
+  int manifolds = 0;          ///< contact manifolds (overlapping collider pairs)
+  int contact_points = 0;     ///< points in them
+  int constraint_rows = 0;    ///< joint-limit rows (-1: stock solver, not known)
+  int contact_solves = -1;    ///< articulated-body solves for contact rows (-1: stock solver)
+  int solver_iterations = 0;  ///< sequential-impulse iterations used
 };
 
 class World {
@@ -113,6 +124,8 @@ class World {
   double time() const;
   long steps() const;
 
+  /// Counts of the last step's contacts, rows and solver iterations.
+  StepStats last_step_stats() const;
   const WorldOptions& options() const;
   const model::RobotDescription& robot() const;
   const scene::Scene& scene() const;

@@ -1,7 +1,8 @@
-// The shared-basis contact rows (contact_solver.hpp) against Bullet's own
-// btMultiBodyConstraintSolver: the same scene and commands give the same trajectory and the
+// The step's shortcuts against stock Bullet: the shared-basis contact rows
+// (contact_solver.hpp) against btMultiBodyConstraintSolver give the same trajectory and the
 // same measured contact wrenches up to rounding, with the robot on the floor, a foot lifting
-// and landing, and a dynamic box resting on a foot (multibody against a moving rigid body).
+// and landing, and a dynamic box resting on a foot (multibody against a moving rigid body);
+// skipping far plane pairs (near_phase.hpp) changes no bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,6 +49,7 @@ Gap compare(World& a, World& b, int steps, bool tap) {
 TEST(SimContactSolver, SameTrajectoryAsBulletsSolverWhileAFootTaps) {
   WorldOptions shared, stock;
   stock.shared_contact_basis = false;
+  stock.skip_far_plane_pairs = false;
   World a(testing::mistral(), testing::flat_floor(), shared);
   World b(testing::mistral(), testing::flat_floor(), stock);
   const Gap g = compare(a, b, 1200, true);  // three lift-offs and landings
@@ -70,6 +72,7 @@ objects:
 )");
   WorldOptions shared, stock;
   stock.shared_contact_basis = false;
+  stock.skip_far_plane_pairs = false;
   World a(testing::mistral(), s, shared);
   World b(testing::mistral(), s, stock);
   const Gap g = compare(a, b, 800, false);
@@ -78,6 +81,26 @@ objects:
   EXPECT_LT(g.force, 1e-5);
   EXPECT_LT(g.object, 1e-9);
   EXPECT_NEAR(a.objects()[0].pose.translation().z(), 0.08, 1e-3);  // on the foot (top 0.05)
+}
+
+TEST(SimContactSolver, SkippingFarPlanePairsChangesNoBit) {
+  // a foot leaving and landing on the plane, and a box falling onto it from 0.3 m
+  const scene::Scene s = testing::scene_from(R"(
+terrain:
+  - {type: plane, name: floor, friction: 0.8}
+objects:
+  - {name: box, size: [0.1, 0.1, 0.1], mass: 2, position: [0.5, 0.3, 0.35], rpy: [0.3, 0.2, 0.1]}
+)");
+  WorldOptions skip, all;
+  all.skip_far_plane_pairs = false;
+  World a(testing::mistral(), s, skip);
+  World b(testing::mistral(), s, all);
+  const Gap g = compare(a, b, 1200, true);
+  EXPECT_EQ(g.q, 0.0);
+  EXPECT_EQ(g.v, 0.0);
+  EXPECT_EQ(g.force, 0.0);
+  EXPECT_EQ(g.object, 0.0);
+  EXPECT_NEAR(a.objects()[0].pose.translation().z(), 0.05, 1e-3);  // landed and rests
 }
 
 }  // namespace
