@@ -39,12 +39,24 @@ struct PostureSettings {
   double contact_weight = 1e3;
   double posture_weight = 1.0;            ///< towards the reference (half-sitting) joints
   double step_weight = 1e-3;              ///< on ‖Δq‖² (Levenberg–Marquardt damping)
-  double force_weight = 1e-6;             ///< on ‖λ‖² (spreads the load: CoM away from edges)
+  double force_weight = 1e-4;             ///< on ‖λ‖² (spreads the load: CoM away from edges)
   double max_step = 0.3;                  ///< rad or m per iteration
   double joint_margin = 0.05;             ///< rad kept from joint limits
   double polygon_shrink = 0.6;            ///< support polygons scaled about their centroid
   double com_weight = 0.0;                ///< > 0: pull the CoM xy towards `com_target`
-  double base_orientation_weight = 10.0;  ///< keep the base orientation of the reference
+  double base_orientation_weight = 10.0;  ///< upright pelvis, yaw of the feet (see above)
+  /// Used when com_weight is 0: pulls the CoM xy towards the centre of the supporting feet (of
+  /// all supporting contacts when no foot supports), for a margin from the support's edges.
+  double support_centre_weight = 200.0;
+  int reach_iterations = 60;      ///< phase 1 (soft contacts) iterations at most
+  double reach_tolerance = 0.01;  ///< phase 1 residual (m / rad) above which a contact is
+                                  ///< reported unreachable
+};
+
+/// Residual of one contact at the returned posture.
+struct ContactResidual {
+  double position = 0.0;     ///< ‖p − p*‖ of the surface frame, m
+  double orientation = 0.0;  ///< angle of R⁻¹R*, rad
 };
 
 /// What the generator returns.
@@ -55,11 +67,16 @@ struct PostureResult {
   double contact_error = 0.0;  ///< largest ‖e_c‖ at the end
   int iterations = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< (3) CoM of the posture
+  /// (n contacts, in the given order) residual of each contact at the returned posture.
+  std::vector<ContactResidual> residuals;
+  /// When not ok: the contact (index in `contacts`) furthest from its target, else -1.
+  int worst_contact = -1;
 };
 
 /// Computes a statically stable posture realising `contacts` (and `targets`), starting from
 /// `q_start` (nq) and regularised towards `q_ref` (nq). `com_target` is used when
-/// settings.com_weight > 0.
+/// settings.com_weight > 0. When not ok, `message` names the unreachable contact (robot surface
+/// name) and its residual after the reach phase, and `q` is the closest posture found.
 PostureResult generate_posture(const model::RobotDescription& robot,
                                const std::vector<PostureContact>& contacts,
                                const std::vector<PostureTarget>& targets,
