@@ -123,15 +123,22 @@ BulletRobot::BulletRobot(const model::Model& model, ShapeStore& shapes,
     colliders_[b] = std::move(col);
   }
 
-  if (options.joint_limits)
+  if (options.joint_limits) {
+    std::vector<JointBound> bounds;
     for (int b = 1; b < nb; ++b) {
       const auto& l = model.bodies[b].limits;
       if (model.bodies[b].joint_type == model::JointType::Continuous) continue;
       if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) continue;
+      if (options.limit_rows) {
+        bounds.push_back({b - 1, l.lower, l.upper});
+        continue;
+      }
       limits_.push_back(
           std::make_unique<btMultiBodyJointLimitConstraint>(mb_.get(), b - 1, l.lower, l.upper));
       limit_joint_.push_back(b - 1);
     }
+    if (!bounds.empty()) limit_rows_ = std::make_unique<JointLimitRows>(mb_.get(), bounds);
+  }
 }
 
 BulletRobot::~BulletRobot() = default;
@@ -145,6 +152,7 @@ void BulletRobot::add_to(btMultiBodyDynamicsWorld& world) {
   }
   for (auto& l : limits_) world.addMultiBodyConstraint(l.get());
   limit_in_world_.assign(limits_.size(), 1);
+  if (limit_rows_) world.addMultiBodyConstraint(limit_rows_.get());
 }
 
 void BulletRobot::update_limits(btMultiBodyDynamicsWorld& world, double margin) {
@@ -164,6 +172,7 @@ void BulletRobot::update_limits(btMultiBodyDynamicsWorld& world, double margin) 
 }
 
 void BulletRobot::remove_from(btMultiBodyDynamicsWorld& world) {
+  if (limit_rows_) world.removeMultiBodyConstraint(limit_rows_.get());
   for (std::size_t k = 0; k < limits_.size(); ++k)
     if (limit_in_world_[k]) world.removeMultiBodyConstraint(limits_[k].get());
   for (auto& c : colliders_) world.removeCollisionObject(c.get());

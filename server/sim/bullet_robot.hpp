@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "control/model/model.hpp"
+#include "server/sim/joint_limits.hpp"
 #include "server/sim/shapes.hpp"
 
 namespace corniche::sim {
@@ -28,10 +29,13 @@ enum CollisionGroup : int { kRobotGroup = 1 << 6, kTerrainGroup = 1 << 7, kObjec
 /// Options of the robot's construction.
 struct RobotBuildOptions {
   bool self_collision = false;  ///< collide non-adjacent robot links with each other
-  bool joint_limits = true;     ///< add Bullet joint-limit constraints for bounded joints
-  double min_mass = 1e-3;       ///< kg given to massless moving bodies (Bullet needs mass > 0)
-  double min_inertia = 1e-6;    ///< kg m^2 floor on every principal moment
-  double link_friction = 1.0;   ///< friction of robot colliders (combined with min())
+  bool joint_limits = true;     ///< add joint-limit constraints for bounded joints
+  /// Limits as one JointLimitRows (one articulated-body solve per violated side) rather than
+  /// Bullet's btMultiBodyJointLimitConstraint per joint (two solves per row; kept for tests).
+  bool limit_rows = true;
+  double min_mass = 1e-3;      ///< kg given to massless moving bodies (Bullet needs mass > 0)
+  double min_inertia = 1e-6;   ///< kg m^2 floor on every principal moment
+  double link_friction = 1.0;  ///< friction of robot colliders (combined with min())
 };
 
 /// The robot's btMultiBody, its colliders and joint-limit constraints, owned together.
@@ -47,8 +51,8 @@ class BulletRobot {
   void add_to(btMultiBodyDynamicsWorld& world);
   /// Removes everything added by add_to().
   void remove_from(btMultiBodyDynamicsWorld& world);
-  /// Keeps in `world` only the joint-limit constraints of joints within `margin` (rad or m)
-  /// of a limit: Bullet solves every row it is given, and far limits cost a third of a step.
+  /// Keeps in `world` only Bullet's joint-limit constraints of joints within `margin` (rad or
+  /// m) of a limit (with limit_rows off; JointLimitRows needs none of it).
   void update_limits(btMultiBodyDynamicsWorld& world, double margin);
 
   /// Sets Bullet's state from q (nq) and v (nv) in the model's convention, and updates the
@@ -79,6 +83,7 @@ class BulletRobot {
   const model::Model& model_;
   std::unique_ptr<btMultiBody> mb_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::unique_ptr<JointLimitRows> limit_rows_;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
   std::vector<int> limit_joint_;      // joint index of each limit constraint
   std::vector<char> limit_in_world_;  // whether it is currently in the world

@@ -161,6 +161,7 @@ struct World::Impl {
     RobotBuildOptions ro;
     ro.self_collision = opt.self_collision;
     ro.joint_limits = opt.joint_limits;
+    ro.limit_rows = opt.limit_rows;
     bt_robot = std::make_unique<BulletRobot>(m, *shapes, ro);
     // robot colliders carrying a contact surface get its friction (min() with the terrain's)
     for (std::size_t s = 0; s < mounts.size(); ++s)

@@ -33,6 +33,8 @@ struct WorldOptions {
   double solver_residual = 1e-10;  ///< stop early once the squared impulse change is below
   bool self_collision = false;     ///< collide non-adjacent robot links
   bool joint_limits = true;        ///< Bullet joint-limit constraints on bounded joints
+  /// Limits as one-solve rows (joint_limits.hpp); false = Bullet's per-joint constraints.
+  bool limit_rows = true;
   double contact_threshold = 1.0;  ///< N: a surface is "in contact" above this normal force
   double contact_erp = 0.2;        ///< contact penetration correction per step (Bullet erp2)
   /// Contact rows of a robot link with several points share one six-column M^-1 J^T basis

@@ -2,7 +2,8 @@
 // (contact_solver.hpp) against btMultiBodyConstraintSolver give the same trajectory and the
 // same measured contact wrenches up to rounding, with the robot on the floor, a foot lifting
 // and landing, and a dynamic box resting on a foot (multibody against a moving rigid body);
-// skipping far plane pairs (near_phase.hpp) changes no bit.
+// skipping far plane pairs (near_phase.hpp) changes no bit; the one-solve joint-limit rows
+// (joint_limits.hpp) hold a joint pushed through its bound as Bullet's limit constraints do.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,6 +51,7 @@ TEST(SimContactSolver, SameTrajectoryAsBulletsSolverWhileAFootTaps) {
   WorldOptions shared, stock;
   stock.shared_contact_basis = false;
   stock.skip_far_plane_pairs = false;
+  stock.limit_rows = false;
   World a(testing::mistral(), testing::flat_floor(), shared);
   World b(testing::mistral(), testing::flat_floor(), stock);
   const Gap g = compare(a, b, 1200, true);  // three lift-offs and landings
@@ -73,6 +75,7 @@ objects:
   WorldOptions shared, stock;
   stock.shared_contact_basis = false;
   stock.skip_far_plane_pairs = false;
+  stock.limit_rows = false;
   World a(testing::mistral(), s, shared);
   World b(testing::mistral(), s, stock);
   const Gap g = compare(a, b, 800, false);
@@ -81,6 +84,34 @@ objects:
   EXPECT_LT(g.force, 1e-5);
   EXPECT_LT(g.object, 1e-9);
   EXPECT_NEAR(a.objects()[0].pose.translation().z(), 0.08, 1e-3);  // on the foot (top 0.05)
+}
+
+TEST(SimContactSolver, LimitRowsHoldAJointAsBulletsLimitConstraints) {
+  // the standing robot's PD targets push a shoulder past its upper bound and an elbow past
+  // its lower one
+  WorldOptions rows, stock;
+  stock.limit_rows = false;
+  World a(testing::mistral(), testing::flat_floor(), rows);
+  World b(testing::mistral(), testing::flat_floor(), stock);
+  const model::Model& m = testing::mistral().model;
+  const int yaw = m.jointId("l_shoulder_yaw"), elbow = m.jointId("r_elbow");
+  Eigen::VectorXd q_ref = a.initial_q().tail(m.nj), v_ref = Eigen::VectorXd::Zero(m.nj);
+  q_ref[yaw] = m.q_upper[yaw] + 0.3;
+  q_ref[elbow] = m.q_lower[elbow] - 0.3;
+  a.set_position_targets(q_ref, v_ref);
+  b.set_position_targets(q_ref, v_ref);
+  double gap = 0.0, worst = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    a.step();
+    b.step();
+    gap = std::max(gap, (a.q() - b.q()).cwiseAbs().maxCoeff());
+    worst = std::max(worst, a.q()[7 + yaw] - m.q_upper[yaw]);
+  }
+  EXPECT_LT(gap, 1e-6);  // rad: the same rows, solved in another order
+  EXPECT_NEAR(a.q()[7 + yaw], m.q_upper[yaw], 0.02);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_NEAR(a.q()[7 + elbow], m.q_lower[elbow], 0.02);
+  EXPECT_GT(a.last_step_stats().constraint_rows, 0);
 }
 
 TEST(SimContactSolver, SkippingFarPlanePairsChangesNoBit) {
