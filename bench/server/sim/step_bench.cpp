@@ -28,8 +28,7 @@ const model::RobotDescription& mistral() {
 }
 
 void run_standing(benchmark::State& state, const model::RobotDescription& r, int iterations,
-                  bool limits) {
-  sim::WorldOptions o;
+                  bool limits, sim::WorldOptions o = {}) {
   o.solver_iterations = iterations;
   o.joint_limits = limits;
   sim::World w(r, floor_scene(), o);
@@ -47,6 +46,18 @@ BENCHMARK(BM_MistralStanding)
     ->Args({10, 1})
     ->Args({30, 0})
     ->Unit(benchmark::kMicrosecond);
+
+// The step as it was before the shortcuts (stock Bullet solver, narrow phase and limits): the
+// same-process reference for the figures above.
+void BM_MistralStandingStock(benchmark::State& state) {
+  sim::WorldOptions o;
+  o.shared_contact_basis = false;
+  o.skip_far_plane_pairs = false;
+  o.limit_rows = false;
+  run_standing(state, mistral(), 30, true, o);
+}
+BENCHMARK(BM_MistralStandingStock)->Unit(benchmark::kMicrosecond);
+
 
 void BM_MistralFootTapping(benchmark::State& state) {
   // the right leg flexes at hip and knee with a 0.4 s period: the right sole leaves and
