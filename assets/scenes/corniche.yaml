@@ -6,7 +6,7 @@ terrain:
   - {type: box, name: start_floor, position: [0.1, 0, -0.1], size: [2.2, 2.0, 0.2], friction: 0.8}
   - {type: box, name: ridge, position: [1.9500000000000002, 0, -0.5], size: [1.5000000000000002, 0.15, 1.0], friction: 0.8}
   - {type: box, name: end_floor, position: [3.6, 0, -0.1], size: [1.8, 2.0, 0.2], friction: 0.8}
-  - {type: box, name: plank, position: [1.95, 0.38, 0.73], size: [2.3, 0.16, 0.04], friction: 0.8}
+  - {type: box, name: plank, position: [1.95, 0.38, 0.88], size: [2.3, 0.16, 0.04], friction: 0.8}
 robot:
   description: ../robots/mistral.yaml
   base: {position: [0, 0]}
@@ -16,190 +16,190 @@ stances:
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.72, 0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
     label: left hand on the plank
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [3.06, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [3.06, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [3.06, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.75], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [3.06, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
