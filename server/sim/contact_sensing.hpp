@@ -20,16 +20,21 @@ struct SurfaceMount {
 
 /// Scratch of measure_contacts(), sized once.
 struct ContactScratch {
-  std::vector<double> env_force;  ///< (surfaces x environment bodies) normal force per pair
+  std::vector<double> env_force;     ///< (surfaces x environment bodies) normal force per pair
+  std::vector<double> object_force;  ///< (surfaces x objects) force magnitude per pair
 };
 
 /// Fills `out` (one entry per surface, preallocated) from the manifolds of `dispatcher`:
 /// each contact point on a robot body is given to the nearest surface mounted on that body,
 /// its force (impulse / dt) is summed as a wrench about the surface origin in the surface
-/// frame. `env_names` names environment bodies by their userIndex2. No allocation.
+/// frame, and its part from scene objects into object_wrench. Fills the robot and
+/// environment wrenches of `objects` (poses read from it). `env_names` names environment
+/// bodies by their userIndex2; ids from `first_object` on are objects[id - first_object].
+/// No allocation.
 void measure_contacts(const btDispatcher& dispatcher, const BulletRobot& robot,
                       const std::vector<SurfaceMount>& mounts,
-                      const std::vector<std::string>& env_names, double dt, double threshold,
-                      ContactScratch& scratch, std::vector<SurfaceContact>& out);
+                      const std::vector<std::string>& env_names, int first_object, double dt,
+                      double threshold, ContactScratch& scratch, std::vector<SurfaceContact>& out,
+                      std::vector<ObjectState>& objects);
 
 }  // namespace corniche::sim

@@ -105,6 +105,7 @@ struct World::Impl {
       objects.push_back({ob.name, {}, {}, {}});
     }
     scratch.env_force.resize(mounts.size() * env_names.size());
+    scratch.object_force.resize(mounts.size() * scene.objects.size());
     body_poses.resize(m.bodies.size());
     gCalculateCombinedFrictionCallback = &min_friction;
     build();
@@ -196,6 +197,12 @@ struct World::Impl {
       c.points = 0;
       c.cop.setZero();
       c.touching.clear();
+      c.object_wrench.setZero();
+      c.object = -1;
+    }
+    for (auto& o : objects) {
+      o.robot_wrench.setZero();
+      o.environment_wrench.setZero();
     }
   }
 
@@ -233,8 +240,9 @@ struct World::Impl {
     ++steps;
     bt_robot->get_state(q, v);
     sense_bodies();
-    measure_contacts(*dispatcher, *bt_robot, mounts, env_names, opt.dt, opt.contact_threshold,
-                     scratch, contacts);
+    measure_contacts(*dispatcher, *bt_robot, mounts, env_names,
+                     static_cast<int>(scene.terrain.size()), opt.dt, opt.contact_threshold, scratch,
+                     contacts, objects);
   }
 };
 

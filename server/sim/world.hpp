@@ -57,6 +57,10 @@ struct SurfaceContact {
   Eigen::Vector3d cop = Eigen::Vector3d::Zero();  ///< (3) centre of pressure in the surface
                                                   ///< frame (z = 0); zero when not in contact
   std::string touching;  ///< name of the terrain or object carrying most of the force
+  Eigen::Matrix<double, 6, 1> object_wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  ///< (6) the part of `wrench` applied by scene objects (same frame and point); the rest,
+  ///< wrench - object_wrench, is the terrain's
+  int object = -1;  ///< scene object pushing hardest on this surface (objects() index), or -1
 };
 
 /// Pose and velocity of one scene object.
@@ -65,6 +69,12 @@ struct ObjectState {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();      ///< world pose of the box centre
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< (3) world, m/s
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< (3) world, rad/s
+  Eigen::Matrix<double, 6, 1> robot_wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  ///< (6) [force; moment about the box centre] the robot applied on the object at the last
+  ///< step, world axes (the reaction of the object_wrench of the robot's surfaces, and of
+  ///< contacts on robot parts without a surface)
+  Eigen::Matrix<double, 6, 1> environment_wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  ///< (6) the same from the terrain and the other objects
 };
 
 /// What the last physics step solved (for benchmarks and tests; computed on request).

@@ -10,3 +10,5 @@ corniche_add_test(NAME sim_actuation_test SOURCES actuation_test.cpp
                   LIBS corniche_sim corniche_test_allocation LABELS unit)
 corniche_add_test(NAME sim_contact_solver_test SOURCES contact_solver_test.cpp LIBS corniche_sim
   LABELS unit)
+corniche_add_test(NAME sim_object_wrench_test SOURCES object_wrench_test.cpp LIBS corniche_sim
+  LABELS unit)
