@@ -1,5 +1,6 @@
 // Physics step time at a 1 ms step: Mistral (primitive shapes) standing, Mistral tapping a
-// foot (contacts made and broken every 0.4 s), and JVRC-1 (mesh hulls) standing.
+// foot (contacts made and broken every 0.4 s), and JVRC-1 (mesh hulls) standing; each also with
+// the stock step (Bullet's own solver, narrow phase and limit constraints) as the reference.
 // Run: build*/bin/bench_sim --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -27,6 +28,16 @@ const model::RobotDescription& mistral() {
   return r;
 }
 
+// This step's options, or the stock step's (Bullet's solver, narrow phase and limit
+// constraints, as before the shortcuts of contact_solver/near_phase/joint_limits).
+sim::WorldOptions step_options(bool stock) {
+  sim::WorldOptions o;
+  o.shared_contact_basis = !stock;
+  o.skip_far_plane_pairs = !stock;
+  o.limit_rows = !stock;
+  return o;
+}
+
 void run_standing(benchmark::State& state, const model::RobotDescription& r, int iterations,
                   bool limits, sim::WorldOptions o = {}) {
   o.solver_iterations = iterations;
@@ -47,22 +58,16 @@ BENCHMARK(BM_MistralStanding)
     ->Args({30, 0})
     ->Unit(benchmark::kMicrosecond);
 
-// The step as it was before the shortcuts (stock Bullet solver, narrow phase and limits): the
-// same-process reference for the figures above.
+// The step as it was before the shortcuts: the same-process reference for the figures above.
 void BM_MistralStandingStock(benchmark::State& state) {
-  sim::WorldOptions o;
-  o.shared_contact_basis = false;
-  o.skip_far_plane_pairs = false;
-  o.limit_rows = false;
-  run_standing(state, mistral(), 30, true, o);
+  run_standing(state, mistral(), 30, true, step_options(true));
 }
 BENCHMARK(BM_MistralStandingStock)->Unit(benchmark::kMicrosecond);
-
 
 void BM_MistralFootTapping(benchmark::State& state) {
   // the right leg flexes at hip and knee with a 0.4 s period: the right sole leaves and
   // touches the floor again every cycle
-  sim::World w(mistral(), floor_scene());
+  sim::World w(mistral(), floor_scene(), step_options(state.range(0) == 0));
   const model::Model& m = mistral().model;
   const int hip = m.jointId("r_hip_pitch"), knee = m.jointId("r_knee");
   const Eigen::VectorXd q0 = w.initial_q().tail(m.nj);
@@ -82,7 +87,8 @@ void BM_MistralFootTapping(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_MistralFootTapping)->Unit(benchmark::kMicrosecond);
+// 1: this step, 0: the stock step
+BENCHMARK(BM_MistralFootTapping)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 void BM_JvrcStanding(benchmark::State& state) {
   const std::string yaml = CORNICHE_SOURCE_DIR "/tests/control/model/data/jvrc1.yaml";
@@ -91,9 +97,10 @@ void BM_JvrcStanding(benchmark::State& state) {
     return;
   }
   static const model::RobotDescription r = model::loadRobotDescription(yaml);
-  run_standing(state, r, 30, true);
+  run_standing(state, r, 30, true, step_options(state.range(0) == 0));
 }
-BENCHMARK(BM_JvrcStanding)->Unit(benchmark::kMicrosecond);
+// 1: this step, 0: the stock step
+BENCHMARK(BM_JvrcStanding)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
