@@ -21,212 +21,219 @@ stances:
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
       - {robot: right_foot, surface: floor, position: [0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
     label: left hand on the box
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
       - {robot: right_foot, surface: floor, position: [0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
     label: grasp
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: right_foot, surface: floor, position: [0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+    label: lift
+    duration: 1.5
+  - contacts:
+      - {robot: left_foot, surface: floor, position: [-0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.09, 0.02, 0], quaternion: [0.7071068, 0, 0, 0.7071068]}
       - {robot: right_foot, surface: floor, position: [0.0779423, -0.025, 0], quaternion: [0.8660254, 0, 0, 0.5]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.0779423, -0.025, 0], quaternion: [0.8660254, 0, 0, 0.5]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.0779423, 0.065, 0], quaternion: [0.8660254, 0, 0, 0.5]}
       - {robot: right_foot, surface: floor, position: [0.0779423, -0.025, 0], quaternion: [0.8660254, 0, 0, 0.5]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
     label: facing 60 deg
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.0779423, 0.065, 0], quaternion: [0.8660254, 0, 0, 0.5]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.0779423, 0.065, 0], quaternion: [0.8660254, 0, 0, 0.5]}
       - {robot: right_foot, surface: floor, position: [0.045, -0.0579423, 0], quaternion: [0.9659258, 0, 0, 0.258819]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.045, -0.0579423, 0], quaternion: [0.9659258, 0, 0, 0.258819]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.045, 0.0979423, 0], quaternion: [0.9659258, 0, 0, 0.258819]}
       - {robot: right_foot, surface: floor, position: [0.045, -0.0579423, 0], quaternion: [0.9659258, 0, 0, 0.258819]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
     label: facing 30 deg
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.045, 0.0979423, 0], quaternion: [0.9659258, 0, 0, 0.258819]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [-0.045, 0.0979423, 0], quaternion: [0.9659258, 0, 0, 0.258819]}
       - {robot: right_foot, surface: floor, position: [0, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: floor, position: [0, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0, 0.11, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
     label: facing 0 deg
   - contacts:
       - {robot: left_foot, surface: floor, position: [0, 0.11, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0, 0.11, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.22, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.22, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.44, 0.11, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.22, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.44, 0.11, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.44, 0.11, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.66, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.66, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.86, 0.11, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.66, -0.07, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.86, 0.11, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.86, 0.11, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.14, -0.07, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: stair, position: [1.14, -0.07, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.4, 0.11, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.14, -0.07, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.4, 0.11, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.4, 0.11, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.64, -0.07, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: stair, position: [1.64, -0.07, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.66, 0.11, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.64, -0.07, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.66, 0.11, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.66, 0.11, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: slope, position: [1.95, -0.07, 0.1318835], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: slope, position: [1.95, -0.07, 0.1318835], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.2, 0.11, 0.1850226], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: slope, position: [1.95, -0.07, 0.1318835], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.2, 0.11, 0.1850226], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.2, 0.11, 0.1850226], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: slope, position: [2.44, -0.07, 0.2360362], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: slope, position: [2.44, -0.07, 0.2360362], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.64, 0.11, 0.2785475], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: slope, position: [2.44, -0.07, 0.2360362], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.64, 0.11, 0.2785475], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.64, 0.11, 0.2785475], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: landing, position: [2.92, -0.07, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: landing, position: [2.92, -0.07, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.16, 0.11, 0.3079117], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: landing, position: [2.92, -0.07, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.16, 0.11, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.16, 0.11, 0.3079117], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: landing, position: [3.4, -0.07, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: right_foot, surface: landing, position: [3.4, -0.07, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.4, 0.11, 0.3079117], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: landing, position: [3.4, -0.07, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [-0.15, 0.34, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
-      - {robot: right_hand, surface: box, position: [0.15, 0.34, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}
+      - {robot: left_hand, surface: box, position: [-0.15, 0.235, 0.825], quaternion: [0.7071068, 0, -0.7071068, 0]}
+      - {robot: right_hand, surface: box, position: [0.15, 0.235, 0.825], quaternion: [0, 0.7071068, 0, 0.7071068]}

@@ -177,15 +177,21 @@ def carry():
         side = 0.09 if name == "left_foot" else -0.09
         return foot(name, 0.0 - side * math.sin(yaw), y0 + side * math.cos(yaw), yaw)
 
-    # palms on the box's sides (robot facing +y: its left is -x); z from the box into the hand
-    LH = contact("left_hand", "box", [box_c[0] - 0.15, box_c[1], box_c[2]],
+    # palms on the box's sides (robot facing +y: its left is -x); z from the box into the hand;
+    # 4.5 cm from the face towards the robot, so that the wrists (thicker than the hands) stay
+    # behind the box
+    grasp_y = box_c[1] - 0.15 + 0.045
+    LH = contact("left_hand", "box", [box_c[0] - 0.15, grasp_y, box_c[2]],
                  columns([0, 0, 1], [0, 1, 0], [-1, 0, 0]))
-    RH = contact("right_hand", "box", [box_c[0] + 0.15, box_c[1], box_c[2]],
+    RH = contact("right_hand", "box", [box_c[0] + 0.15, grasp_y, box_c[2]],
                  columns([0, 0, 1], [0, -1, 0], [1, 0, 0]))
     L, R = turn_foot("left_foot", 90 * deg), turn_foot("right_foot", 90 * deg)
     s.add([L, R], "start")
     s.add([L, R, LH], "left hand on the box")
     s.add([L, R, LH, RH], "grasp")
+    # the same contacts: the controller lifts the held box (hands up by its lift height)
+    s.add([L, R, LH, RH], "lift")
+    s.lines.append("    duration: 1.5")
     # turn right in place by 3 x 30 degrees, right foot first
     for yaw in (60, 30, 0):
         s.add([L, LH, RH])

@@ -1,7 +1,10 @@
 #include "control/wholebody/controller.hpp"
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "control/model/all_terms.hpp"
@@ -85,6 +88,32 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The frame a held object is carried in: the supports' midpoint, turned by their mean heading
+// (x axes projected on the ground). With fewer than two supports the previous frame is kept:
+// the object does not move while a foot is in the air.
+Eigen::Isometry3d carry_frame(const stance::Stance& s, const Eigen::Isometry3d& previous) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), heading = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& c : s.contacts) {
+    if (c.on_object) continue;
+    p += c.position();
+    heading += c.pose.linear().col(0);
+    ++n;
+  }
+  if (n < 2 || heading.head<2>().norm() < 1e-9) return previous;
+  Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
+  F.translation() = p / n;
+  F.linear() =
+      Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), Eigen::Vector3d::UnitZ()).matrix();
+  return F;
+}
+
+int count_on(const stance::Stance& s, const std::string& object) {
+  int n = 0;
+  for (const auto& c : s.contacts) n += c.on_object && c.environment_surface == object ? 1 : 0;
+  return n;
+}
+
 }  // namespace
 
 struct Controller::Impl {
@@ -108,7 +137,9 @@ struct Controller::Impl {
       rs.friction = cs.friction;
       surfaces.push_back(rs);
     }
+    for (const auto& o : s.objects) object_now.push_back(o.pose.isometry());
     rebuild(0);
+    machine.set_object_goals(&object_goals);
     command.q_target = Eigen::VectorXd::Zero(m.nj);
     command.v_target = Eigen::VectorXd::Zero(m.nj);
     command.tau = Eigen::VectorXd::Zero(m.nj);
@@ -133,6 +164,7 @@ struct Controller::Impl {
     std::vector<stance::Stance> st = stance::stances_from_scene(sc, surfaces);
     if (st.empty()) throw std::runtime_error(scene.name + ": the scene has no stance");
     surface_index.assign(st.size(), {});
+    pickup_stances.clear();
     for (std::size_t i = 0; i < st.size(); ++i)
       for (const auto& c : st[i].contacts) {
         int k = -1;
@@ -140,12 +172,53 @@ struct Controller::Impl {
           if (robot.contacts[j].name == c.robot_surface) k = static_cast<int>(j);
         surface_index[i].push_back(k);
       }
-    // Statically stable posture of every stance from its contacts (Section III-A).
+    // Statically stable posture of every stance from its contacts (Section III-A). Contacts on
+    // an object are written at the object's initial pose; from the stance after the grasp (the
+    // first stance with two contacts on it) the object is carried: its hands follow the carry
+    // frame of the supports, lifted by `lift_height`, and the stance CoM is the robot + object
+    // CoM that the preview tracks after its mass switch (Section IV, third approach).
     postures.resize(st.size());
+    object_goals.resize(st.size());
     Eigen::VectorXd q = robot.q_half_sitting;
     q.head<3>() = scene.robot.base.position;
     q.segment<4>(3) = scene.robot.base.orientation.coeffs();
+    std::vector<stance::Pickup> pickups;
+    const scene::Object* held = nullptr;
+    int grasp = -1;
+    Eigen::Isometry3d F = Eigen::Isometry3d::Identity(), F_grasp = F;
     for (std::size_t i = 0; i < st.size(); ++i) {
+      F = carry_frame(st[i], F);
+      if (held != nullptr && count_on(st[i], held->name) == 0) held = nullptr;
+      if (held == nullptr)
+        for (const auto& c : st[i].contacts) {
+          const scene::Object* o = c.on_object ? scene.find_object(c.environment_surface) : nullptr;
+          if (o == nullptr || count_on(st[i], o->name) < 2) continue;
+          held = o;
+          grasp = static_cast<int>(i);
+          F_grasp = F;
+          pickups.push_back({o->name, 0.0, o->mass, o->pose.position});
+          pickup_stances.push_back(grasp);
+          break;
+        }
+      // X_world_carried = F_i F_grasp⁻¹ Lift X_world_initial for the held object's contacts;
+      // the stance before a hand lets go puts the object down (no lift: back at the grasp
+      // height over the supports, e.g. on its pedestal).
+      Eigen::Isometry3d carried = Eigen::Isometry3d::Identity();
+      if (held != nullptr && static_cast<int>(i) > grasp) {
+        const bool kept = i + 1 == st.size() || count_on(st[i + 1], held->name) >= 2;
+        carried = F * F_grasp.inverse() *
+                  Eigen::Translation3d(0.0, 0.0, kept ? config.machine.lift_height : 0.0);
+      }
+      ObjectGoal& goal = object_goals[i];
+      goal = ObjectGoal{};
+      if (held != nullptr) {
+        const int o = object_index(held->name);
+        const Eigen::Isometry3d Xg = static_cast<int>(i) > grasp
+                                         ? carried * held->pose.isometry()
+                                         : object_now[static_cast<std::size_t>(o)];
+        goal.valid = true;
+        goal.X_world_object = model::SE3{Xg.linear(), Xg.translation()};
+      }
       if (i < from && postures[i].size() == model.nq) {
         q = postures[i];
         if (!st[i].com_given) st[i].com = posture_coms[i], st[i].com_given = true;
@@ -156,7 +229,16 @@ struct Controller::Impl {
         const auto& c = st[i].contacts[k];
         PostureContact p;
         p.surface = surface_index[i][k];
-        p.X_world_contact = model::SE3{c.pose.linear(), c.pose.translation()};
+        const bool on_held = held != nullptr && c.on_object && c.environment_surface == held->name;
+        Eigen::Isometry3d X = c.pose;
+        if (on_held && static_cast<int>(i) > grasp) {
+          X = carried * c.pose;
+        } else if (c.on_object) {
+          // Not carried yet: the object where it is now (scene poses are at its initial pose).
+          const int o = object_index(c.environment_surface);
+          if (o >= 0) X = object_now[o] * scene.objects[o].pose.isometry().inverse() * c.pose;
+        }
+        p.X_world_contact = model::SE3{X.linear(), X.translation()};
         p.friction = c.friction;
         p.supports = !c.on_object;
         pc.push_back(p);
@@ -170,7 +252,14 @@ struct Controller::Impl {
                                  std::to_string(i) + ": " + r.message);
       postures[i] = r.q;
       q = r.q;
-      if (!st[i].com_given) st[i].com = r.com, st[i].com_given = true;
+      if (!st[i].com_given) {
+        st[i].com = r.com;
+        if (held != nullptr) {
+          const double mr = model.total_mass, mo = held->mass;
+          st[i].com = (mr * r.com + mo * (carried * held->pose.position)) / (mr + mo);
+        }
+        st[i].com_given = true;
+      }
     }
     posture_coms.resize(st.size());
     for (std::size_t i = 0; i < st.size(); ++i) posture_coms[i] = st[i].com;
@@ -181,11 +270,23 @@ struct Controller::Impl {
       opt.initial_surface_positions[c.name] =
           data_meas.X_world_frame[static_cast<std::size_t>(c.frame_id)].p;
     seq = stance::build_sequence(std::move(st), opt, 0.0);
-    const auto pickups = stance::pickups_from_sequence(seq, scene);
+    // The preview's mass switch at the grasp stance, when the machine adds the object to the
+    // whole-body QP (not at the first hand contact: one hand does not carry the object).
+    for (std::size_t k = 0; k < pickups.size(); ++k)
+      pickups[k].time = seq.times[static_cast<std::size_t>(pickup_stances[k])];
     schedule = preview::make_schedule(seq, model.total_mass, scene.gravity, pickups);
     const std::string why = schedule.check();
     if (!why.empty()) throw std::runtime_error(scene.name + ": preview schedule: " + why);
   }
+
+  int object_index(const std::string& name) const {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      if (scene.objects[i].name == name) return static_cast<int>(i);
+    return -1;
+  }
+
+  /// Replaces the stances after `target` by `tail` and rebuilds (restoring on failure).
+  CommandReply replace_after(int target, std::vector<scene::Stance> tail);
 
   void fail(const std::string& why) {
     snapshot.status = Status::Failed;
@@ -231,20 +332,26 @@ struct Controller::Impl {
     }
     const double t = t_abs - t_start;
     snapshot.time = t;
+    for (std::size_t i = 0; i < object_now.size() && i < m.object_pose.size(); ++i) {
+      const auto& p = m.object_pose[i];
+      object_now[i].linear() = Eigen::Quaterniond(p(6), p(3), p(4), p(5)).normalized().matrix();
+      object_now[i].translation() = p.head<3>();
+    }
     ++step;
     if (snapshot.status == Status::Failed || snapshot.status == Status::Completed) return command;
     if ((step - 1) % std::max(1, config.wbc_period_steps) != 0) return command;
     const double dt = config.physics_dt * std::max(1, config.wbc_period_steps);
 
-    // Fall: the base too low over the current supports.
+    // Fall: the base too low over the lowest current support (hands on a high plank or on an
+    // object do not count: a crouched robot is not a fallen one).
     {
       const int nu = std::min(machine.state().transition, static_cast<int>(seq.stances.size()) - 1);
-      double zs = 0.0;
-      int n = 0;
+      double zs = std::numeric_limits<double>::infinity();
+      bool any = false;
       for (const auto& c : seq.stances[static_cast<std::size_t>(nu)].contacts)
-        if (!c.on_object) zs += c.position().z(), ++n;
-      if (n > 0 && m.q(2) - zs / n < config.machine.fall_height) {
-        fail("fell: base " + std::to_string(m.q(2) - zs / n) + " m over the supports");
+        if (!c.on_object) zs = std::min(zs, c.position().z()), any = true;
+      if (any && m.q(2) - zs < config.machine.fall_height) {
+        fail("fell: base " + std::to_string(m.q(2) - zs) + " m over the lowest support");
         return command;
       }
     }
@@ -339,6 +446,10 @@ struct Controller::Impl {
   std::vector<std::vector<int>> surface_index;
   std::vector<Eigen::VectorXd> postures;
   std::vector<Eigen::Vector3d> posture_coms;
+  std::vector<int> pickup_stances;            ///< grasp stance of each pickup (rebuild)
+  std::vector<Eigen::Isometry3d> object_now;  ///< latest measured object poses (scene order)
+  PickupReach reach;                          ///< commanded pickups
+  std::vector<ObjectGoal> object_goals;       ///< per stance: where the held object goes
   stance::StanceSequence seq;
   preview::Schedule schedule;
   WholeBodyController wbc;
@@ -426,22 +537,254 @@ CommandReply Controller::edit_stance(int index, const scene::Stance& stance) {
   return {true, ""};
 }
 
+namespace {
+
+scene::Contact scene_contact(const std::string& surface, const std::string& object,
+                             const Eigen::Isometry3d& X) {
+  scene::Contact c;
+  c.robot_surface = surface;
+  c.environment_surface = object;
+  c.pose.position = X.translation();
+  c.pose.orientation = Eigen::Quaterniond(X.linear()).normalized();
+  return c;
+}
+
+int count_on_scene(const scene::Stance& s, const std::string& object) {
+  int n = 0;
+  for (const auto& c : s.contacts) n += c.environment_surface == object ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+CommandReply Controller::Impl::replace_after(int target, std::vector<scene::Stance> tail) {
+  const std::size_t first = static_cast<std::size_t>(target) + 1;
+  const auto saved = scene_stances;
+  scene_stances.resize(first);
+  for (auto& st : tail) scene_stances.push_back(std::move(st));
+  try {
+    rebuild(first);
+  } catch (const std::exception& e) {
+    scene_stances = saved;
+    rebuild(first);
+    return {false, e.what()};
+  }
+  machine.resume(static_cast<int>(first));
+  if (snapshot.status == Status::Completed) snapshot.status = Status::Running;
+  plan.valid = false;  // replan at the next update
+  return {true, ""};
+}
+
 CommandReply Controller::pickup(const std::string& object) {
-  if (impl_->scene.find_object(object) == nullptr)
-    return {false, "unknown object '" + object + "'"};
-  return {false,
-          "commanded pickups are not implemented: pickups follow the scene's stances (contacts "
-          "on the object)"};
+  Impl& s = *impl_;
+  const scene::Object* o = s.scene.find_object(object);
+  if (o == nullptr) return {false, "unknown object '" + object + "'"};
+  if (!o->pickable) return {false, "object '" + object + "' is not pickable"};
+  if (s.snapshot.status == Status::Failed) return {false, "the controller has failed"};
+  if (s.machine.held_object() >= 0)
+    return {false, "already holding '" +
+                       s.scene.objects[static_cast<std::size_t>(s.machine.held_object())].name +
+                       "'"};
+  const int last = static_cast<int>(s.scene_stances.size()) - 1;
+  const int target = std::min(s.machine.state().transition + 1, last);
+  for (int i = target; i <= last; ++i)
+    if (count_on_scene(s.scene_stances[static_cast<std::size_t>(i)], object) >= 2)
+      return {true, ""};  // the sequence already takes it (from stance i): nothing to change
+  int lh = -1, rh = -1;
+  for (std::size_t i = 0; i < s.robot.contacts.size(); ++i) {
+    if (s.robot.contacts[i].name == "left_hand") lh = static_cast<int>(i);
+    if (s.robot.contacts[i].name == "right_hand") rh = static_cast<int>(i);
+  }
+  if (lh < 0 || rh < 0) return {false, "the robot has no left_hand/right_hand contact surfaces"};
+  const scene::Stance& here = s.scene_stances[static_cast<std::size_t>(target)];
+  for (const auto& c : here.contacts)
+    if (c.robot_surface == "left_hand" || c.robot_surface == "right_hand")
+      return {false, "the hands are busy in stance " + std::to_string(target)};
+  // Where the object is from the supports of the stance it is taken from (x forward, y left).
+  const stance::Stance& st = s.seq.stances[static_cast<std::size_t>(target)];
+  int supports = 0;
+  for (const auto& c : st.contacts) supports += c.on_object ? 0 : 1;
+  if (supports < 2) return {false, "a pickup starts from a stance with two supports"};
+  const Eigen::Isometry3d F = carry_frame(st, Eigen::Isometry3d::Identity());
+  const int oi = s.object_index(object);
+  const Eigen::Isometry3d Xo = s.object_now[static_cast<std::size_t>(oi)];
+  const Eigen::Vector3d d = F.inverse() * Xo.translation();
+  const PickupReach& r = s.reach;
+  char where[200];
+  std::snprintf(where, sizeof where,
+                "'%s' is %.2f m ahead, %.2f m left, %.2f m up from the feet (reach: %.2f-%.2f "
+                "ahead, |left| <= %.2f, %.2f-%.2f up)",
+                object.c_str(), d.x(), d.y(), d.z(), r.ahead_min, r.ahead_max, r.lateral_max,
+                r.height_min, r.height_max);
+  if (d.x() < r.ahead_min || d.x() > r.ahead_max || std::abs(d.y()) > r.lateral_max ||
+      d.z() < r.height_min || d.z() > r.height_max)
+    return {false, std::string("out of reach: ") + where};
+  // The palms on the two faces of the object across the robot's left-right axis: palm z along
+  // the face's outward normal (out of the object into the hand), palm x up.
+  const Eigen::Vector3d left = F.linear().col(1);
+  int k = 0;
+  double best = -1.0;
+  for (int j = 0; j < 3; ++j) {
+    const double a = std::abs(Xo.linear().col(j).dot(left));
+    if (std::abs(Xo.linear().col(j).z()) < 0.5 && a > best) best = a, k = j;
+  }
+  const Eigen::Vector3d axis =
+      (Xo.linear().col(k).dot(left) >= 0.0 ? 1.0 : -1.0) * Xo.linear().col(k);
+  const double half = 0.5 * o->size(k);
+  if (2.0 * half > r.hand_span_max)
+    return {false, "out of reach: '" + object + "' is " + std::to_string(2.0 * half) +
+                       " m wide between the hands (at most " + std::to_string(r.hand_span_max) +
+                       " m)"};
+  auto palm = [&](double side) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d z = side * axis, x = Eigen::Vector3d::UnitZ();
+    X.linear() << x, z.cross(x), z;
+    // Near the face's edge towards the robot: the forearms then stay beside or behind the
+    // object instead of crossing it (the posture generator knows no collisions).
+    const Eigen::Vector3d fwd = axis.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const double depth =
+        0.5 * o->size.cwiseProduct((Xo.linear().transpose() * fwd).cwiseAbs()).sum();
+    X.translation() =
+        Xo.translation() + side * half * axis - std::max(0.0, depth - r.grasp_from_back) * fwd;
+    // Scene contacts on objects are written at the object's initial pose.
+    return o->pose.isometry() * Xo.inverse() * X;
+  };
+  const scene::Contact cl = scene_contact("left_hand", object, palm(1.0));
+  const scene::Contact cr = scene_contact("right_hand", object, palm(-1.0));
+  // Reach (left palm), grasp (right palm), lift; the later stances keep both palms on it.
+  std::vector<scene::Stance> tail;
+  scene::Stance a = here;
+  a.com.reset();
+  a.contacts.push_back(cl);
+  a.label = "reach " + object;
+  const double late =
+      std::max(0.0, s.snapshot.time - s.seq.times[static_cast<std::size_t>(target)]);
+  a.duration = r.reach_time + late;
+  scene::Stance b = a;
+  b.contacts.push_back(cr);
+  b.label = "grasp " + object;
+  b.duration = r.reach_time;
+  scene::Stance c = b;
+  c.label = "lift " + object;
+  c.duration = r.lift_time;
+  tail.push_back(a);
+  tail.push_back(b);
+  tail.push_back(c);
+  for (int i = target + 1; i <= last; ++i) {
+    scene::Stance n = s.scene_stances[static_cast<std::size_t>(i)];
+    n.contacts.push_back(cl);
+    n.contacts.push_back(cr);
+    tail.push_back(std::move(n));
+  }
+  CommandReply rep = s.replace_after(target, std::move(tail));
+  if (!rep.accepted) rep.reason = "out of reach: no posture takes '" + object + "': " + rep.reason;
+  return rep;
 }
 
 CommandReply Controller::release(const std::string& object) {
-  if (impl_->machine.held_object() < 0) return {false, "no object is held"};
-  return {false, "commanded release of '" + object +
-                     "' is not implemented: releases follow the scene's stances"};
+  Impl& s = *impl_;
+  const int held = s.machine.held_object();
+  const int last = static_cast<int>(s.scene_stances.size()) - 1;
+  const int target = std::min(s.machine.state().transition + 1, last);
+  if (held < 0) {
+    for (int i = target; i <= last; ++i)
+      if (count_on_scene(s.scene_stances[static_cast<std::size_t>(i)], object) > 0)
+        return {false, "'" + object + "' is not held yet (its pickup is under way)"};
+    return {false, "no object is held"};
+  }
+  const std::string& name = s.scene.objects[static_cast<std::size_t>(held)].name;
+  if (!object.empty() && object != name)
+    return {false, "'" + object + "' is not held (holding '" + name + "')"};
+  const scene::Stance& here = s.scene_stances[static_cast<std::size_t>(target)];
+  if (count_on_scene(here, name) < 2)
+    return {false, "stance " + std::to_string(target) + " is already letting go of '" + name + "'"};
+  // Put down (the same contacts: the posture lowers the object back to its grasp height over
+  // the supports), open one hand, then the other; the later stances without the object.
+  std::vector<scene::Stance> tail;
+  scene::Stance down = here;
+  down.com.reset();
+  down.label = "put " + name + " down";
+  down.duration = s.reach.lift_time +
+                  std::max(0.0, s.snapshot.time - s.seq.times[static_cast<std::size_t>(target)]);
+  tail.push_back(down);
+  scene::Stance open = down;
+  open.label = "open the hands";
+  open.duration.reset();
+  for (int hand = 0; hand < 2; ++hand) {
+    for (auto it = open.contacts.begin(); it != open.contacts.end(); ++it)
+      if (it->environment_surface == name) {
+        open.contacts.erase(it);
+        break;
+      }
+    tail.push_back(open);
+  }
+  for (int i = target + 1; i <= last; ++i) {
+    scene::Stance n = s.scene_stances[static_cast<std::size_t>(i)];
+    std::erase_if(n.contacts,
+                  [&](const scene::Contact& c) { return c.environment_surface == name; });
+    n.com.reset();
+    tail.push_back(std::move(n));
+  }
+  return s.replace_after(target, std::move(tail));
+}
+
+PickupReach& Controller::pickup_reach() {
+  return impl_->reach;
 }
 
 const ControllerConfig& Controller::config() const {
   return impl_->config;
+}
+
+CommandReply Controller::replace_future_stances(int first, const std::vector<scene::Stance>& tail,
+                                                const MeasuredState& measured) {
+  Impl& s = *impl_;
+  const int n = static_cast<int>(s.scene_stances.size());
+  const int target = std::min(s.machine.state().transition + 1, n - 1);
+  if (first <= target || first > n)
+    return {false, "stance " + std::to_string(first) + " is not editable (first editable: " +
+                       std::to_string(target + 1) + ", " + std::to_string(n) + " stances)"};
+  if (first + static_cast<int>(tail.size()) < 1) return {false, "the sequence would be empty"};
+  const std::vector<scene::Stance> saved(s.scene_stances.begin() + first, s.scene_stances.end());
+  CommandReply rep = s.replace_after(first - 1, tail);
+  if (!rep.accepted) return rep;
+  // The preview's own verdict on the edited sequence (not a geometric screen): plan it once in
+  // receding windows from the measured state now to the end of the sequence, each window
+  // starting from the previous window's plan half a horizon later (as the replans will, minus
+  // the tracking errors). A separate controller: the live one keeps its plan and warm start.
+  preview::PreviewController check(Impl::preview_settings(s.config));
+  preview::PreviewPlan plan = check.make_plan();
+  model::computeCentroidalMomentumTimeVariation(s.model, s.data_meas, measured.q, measured.v);
+  preview::MeasuredState ps;
+  ps.com = s.data_meas.com;
+  ps.com_velocity = s.data_meas.hg.head<3>() / s.data_meas.mass;
+  ps.angular_momentum = s.data_meas.hg.tail<3>();
+  const int held = s.machine.held_object();
+  if (held >= 0) {  // the preview model is robot + object while it is held (Section IV)
+    const auto h = static_cast<std::size_t>(held);
+    const double mo = s.scene.objects[h].mass, mr = s.data_meas.mass;
+    ps.com = (mr * ps.com + mo * measured.object_pose[h].head<3>()) / (mr + mo);
+    ps.com_velocity = (mr * ps.com_velocity + mo * measured.object_twist[h].head<3>()) / (mr + mo);
+  }
+  const double horizon = check.settings().horizon, end = s.seq.end_time();
+  std::string why;
+  for (double t = s.snapshot.time;; t += 0.5 * horizon) {
+    const preview::ReplanResult r = check.replan(s.schedule, t, ps, plan);
+    if (!r.ok()) {
+      char at[48];
+      std::snprintf(at, sizeof at, " (window from t = %.2f s)", t);
+      why = std::string("preview: ") + preview::to_string(r.status) + ": " + r.reason + at;
+      break;
+    }
+    if (t + horizon >= end) break;
+    const preview::PlanPoint p = plan.sample(t + 0.5 * horizon);
+    ps.com = p.com;
+    ps.com_velocity = p.com_velocity;
+    ps.angular_momentum = p.angular_momentum;
+  }
+  if (why.empty()) return rep;
+  s.replace_after(first - 1, saved);  // the sequence in force before the edit, rebuilt
+  return {false, why};
 }
 
 }  // namespace corniche::wholebody

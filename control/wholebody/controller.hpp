@@ -127,6 +127,19 @@ struct CommandReply {
   std::string reason;  ///< why it was rejected ("" when accepted)
 };
 
+/// Where a commanded pickup can take an object from (in the frame of the supports of the stance
+/// it starts from: x forward, y left, z up, origin at their midpoint) and how long it takes.
+struct PickupReach {
+  double ahead_min = 0.15, ahead_max = 0.6;   ///< m, object centre ahead of the feet
+  double lateral_max = 0.2;                   ///< m, |object centre left of the feet|
+  double height_min = 0.5, height_max = 1.2;  ///< m, object centre above the feet
+  double hand_span_max = 0.45;                ///< m, widest object between the palms
+  double grasp_from_back = 0.045;  ///< m, palm centre from the object's face towards the robot (the
+                                   ///< wrists stay behind it: they are thicker than the hands)
+  double reach_time = 1.5;         ///< s per hand to reach and make its contact
+  double lift_time = 1.5;          ///< s to lift (and to put down)
+};
+
 /// Closed-loop multi-contact controller (stance/pickup state machine, preview, whole-body QP).
 class Controller {
  public:
@@ -153,10 +166,24 @@ class Controller {
   /// Replaces stance `index` (> current stance) of the sequence with `stance`; the plan is
   /// recomputed at the next update. Rejected if it is the current or a past stance, or invalid.
   CommandReply edit_stance(int index, const scene::Stance& stance);
-  /// Asks to pick up the named scene object with both hands at the next standing phase.
+  /// Replaces the stances [first, end) by `tail` (so stances can be inserted or deleted),
+  /// first > the stance being transited to; rebuilds postures and timings, then plans the
+  /// edited sequence with the preview from `measured` to its end and rejects, restoring the
+  /// sequence, with the preview's reason if a window fails. Command time (allocates).
+  CommandReply replace_future_stances(int first, const std::vector<scene::Stance>& tail,
+                                      const MeasuredState& measured);
+  /// Picks up the named scene object with both hands after the stance being transited to:
+  /// reach with the left palm, grasp with the right, lift (robot + object model from the
+  /// grasp); the later stances carry it. Rejected ("out of reach: ...") when the object is
+  /// outside pickup_reach() or no posture takes it; accepted unchanged when the sequence
+  /// already takes it. Command time (allocates).
   CommandReply pickup(const std::string& object);
-  /// Asks to put the held object down (reverses the pickup).
+  /// Puts the held object down after the stance being transited to (lowered back to its grasp
+  /// height over the supports, then the hands open one by one; the later stances without it).
+  /// `object` may be empty (the held one).
   CommandReply release(const std::string& object);
+  /// Reach and timing of commanded pickups (editable before a command).
+  PickupReach& pickup_reach();
 
   /// The configuration in force.
   const ControllerConfig& config() const;

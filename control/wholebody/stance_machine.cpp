@@ -38,6 +38,7 @@ void StanceMachine::start(const stance::StanceSequence& seq,
   swing_ready_ = false;
   held_ = -1;
   begun_ = false;
+  restart_ = false;
   s_.transition = 0;
   s_.phase = seq.stances.size() > 1 ? Phase::Support : Phase::Standing;
   swing_ready_ = false;
@@ -62,6 +63,7 @@ bool StanceMachine::contact_measured(int surface, const MeasuredState& m) const 
 void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
   s_.transition = nu;
   s_.phase_start = t;
+  X_object_from_ = X_object_measured_;
   made_ = false;
   swing_ready_ = false;
   const int last = static_cast<int>(seq_->stances.size()) - 1;
@@ -93,9 +95,23 @@ void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
   }
 }
 
+void StanceMachine::resume(int first_new) {
+  if (seq_ == nullptr || s_.failed) return;
+  // Standing in the stance the new ones follow: its transition did not exist until now.
+  if (s_.transition >= first_new - 1) restart_ = true;
+  s_.finished = false;
+}
+
 void StanceMachine::advance(double t, const MeasuredState& m, const model::Data& d) {
   if (seq_ == nullptr || s_.failed || s_.finished) return;
   const int last = static_cast<int>(seq_->stances.size()) - 1;
+  if (held_ >= 0 && held_ < static_cast<int>(m.object_pose.size()))
+    X_object_measured_ = pose_se3(m.object_pose[static_cast<std::size_t>(held_)]);
+  if (restart_ && s_.transition < last) {
+    // Stances were appended after the one held: start the next transition from now.
+    restart_ = false;
+    begin_transition(s_.transition, t, d);
+  }
   for (int guard = 0; guard < 4; ++guard) {
     const int nu = s_.transition;
     if (nu >= last) {
@@ -141,6 +157,7 @@ void StanceMachine::advance(double t, const MeasuredState& m, const model::Data&
     if (held_ < 0 && grasp_object >= 0 && grasp_count >= 2) {
       held_ = grasp_object;
       const model::SE3 Xo = pose_se3(m.object_pose[static_cast<std::size_t>(held_)]);
+      X_object_measured_ = Xo;
       for (std::size_t i = 0; i < next.contacts.size(); ++i) {
         if (!next.contacts[i].on_object) continue;
         const int s = (*surfaces_)[static_cast<std::size_t>(nu + 1)][i];
@@ -150,6 +167,14 @@ void StanceMachine::advance(double t, const MeasuredState& m, const model::Data&
       }
     } else if (held_ >= 0 && grasp_count == 0) {
       held_ = -1;
+    }
+    // Putting down: the object leaves the QP when the transition that opens a hand starts (its
+    // weight is back on its support; the hands only press until they let go).
+    if (held_ >= 0 && nu + 2 <= last) {
+      int kept = 0;
+      for (const auto& c : seq_->stances[static_cast<std::size_t>(nu + 2)].contacts)
+        kept += c.on_object && object_index(c.environment_surface) == held_ ? 1 : 0;
+      if (kept < 2) held_ = -1;
     }
     begin_transition(nu + 1, t, d);
   }
@@ -226,6 +251,35 @@ void StanceMachine::fill(double t, const MeasuredState& m, const model::Data& d,
     }
   }
   (void)d;
+  // Held object: both palms move it (rigidly, through the reciprocal contacts) from its pose at
+  // the transition start to the goal of the target stance, with a smooth (quintic) timing.
+  const int goal_stance = std::min(nu + 1, last);
+  if (held_ >= 0 && goals_ != nullptr && goal_stance < static_cast<int>(goals_->size()) &&
+      (*goals_)[static_cast<std::size_t>(goal_stance)].valid) {
+    const model::SE3& G = (*goals_)[static_cast<std::size_t>(goal_stance)].X_world_object;
+    const double t1 = tr != nullptr ? std::max(tr->end, s_.phase_start + 0.3) : s_.phase_start;
+    const double T = std::max(t1 - s_.phase_start, 1e-3);
+    const double u = std::clamp((t - s_.phase_start) / T, 0.0, 1.0);
+    const double sv = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+    const double dsv = 30.0 * u * u * (1.0 - u) * (1.0 - u) / T;
+    const double ddsv = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T);
+    const Eigen::Vector3d dp = G.p - X_object_from_.p;
+    const Eigen::Quaterniond q0(X_object_from_.R), q1(G.R);
+    const model::SE3 Xo{q0.slerp(sv, q1).toRotationMatrix(), X_object_from_.p + sv * dp};
+    for (int i = 0; i < ref.n_contacts && ref.n_targets < kMaxFrameTargets; ++i) {
+      const ActiveContact& a = ref.contacts[static_cast<std::size_t>(i)];
+      if (!a.on_object) continue;
+      const model::SE3 X = Xo * a.X_object_contact;
+      FrameTarget& ft = ref.targets[static_cast<std::size_t>(ref.n_targets++)];
+      ft.frame = robot_.contacts[static_cast<std::size_t>(a.surface)].frame_id;
+      ft.position = X.p;
+      ft.velocity = dsv * dp;
+      ft.acceleration = ddsv * dp;
+      ft.rotation = X.R;
+      ft.position_weight = w.target_position;
+      ft.orientation_weight = w.target_position;
+    }
+  }
   if (held_ >= 0 && held_ < static_cast<int>(m.object_pose.size())) {
     const scene::Object& o = scene_.objects[static_cast<std::size_t>(held_)];
     ref.has_object = true;

@@ -38,6 +38,12 @@ struct MachineState {
   std::string failure;
 };
 
+/// Where a held object should be once a stance is reached (the carry pose of the controller).
+struct ObjectGoal {
+  bool valid = false;  ///< false: no object held in that stance
+  model::SE3 X_world_object;
+};
+
 /// Stance/pickup state machine over a timed stance sequence.
 class StanceMachine {
  public:
@@ -49,12 +55,22 @@ class StanceMachine {
   void start(const stance::StanceSequence& seq, const std::vector<std::vector<int>>& surfaces,
              double t);
 
+  /// Per-stance goals of the held object (index = stance), or nullptr; must outlive the use.
+  /// While an object is held, both palms get frame targets that move it from where it was at
+  /// the start of the transition to the goal of the stance being transited to.
+  void set_object_goals(const std::vector<ObjectGoal>* goals) { goals_ = goals; }
+
   /// Moves through phases at time t given the measurement and the model data at the measured
   /// state (frame placements filled). Never allocates.
   void advance(double t, const MeasuredState& m, const model::Data& d);
 
   /// Writes the active contacts, contact targets and held-object state into `ref`.
   void fill(double t, const MeasuredState& m, const model::Data& d, WholeBodyReference& ref);
+
+  /// Continues after the stances from `first_new` on were replaced (the sequence was rebuilt in
+  /// place, `first_new` > the stance being transited to): a machine standing in stance
+  /// first_new − 1 (finished or not) starts its new transition at the next advance().
+  void resume(int first_new);
 
   const MachineState& state() const { return s_; }
   /// Index of the scene object held (-1 if none).
@@ -74,10 +90,14 @@ class StanceMachine {
   MachineState s_;
   stance::SwingTrajectory swing_;
   bool swing_ready_ = false;
-  bool made_ = false;   ///< the moving contact of a make transition is made
-  bool begun_ = false;  ///< the first transition has been started
+  bool made_ = false;     ///< the moving contact of a make transition is made
+  bool begun_ = false;    ///< the first transition has been started
+  bool restart_ = false;  ///< resume(): begin the current transition again at the next advance
   int held_ = -1;
   std::vector<model::SE3> X_object_contact_;  ///< per robot surface, fixed at grasp
+  const std::vector<ObjectGoal>* goals_ = nullptr;
+  model::SE3 X_object_measured_;  ///< held object at the last advance()
+  model::SE3 X_object_from_;      ///< held object at the start of the transition
 };
 
 }  // namespace corniche::wholebody

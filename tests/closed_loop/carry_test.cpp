@@ -1,0 +1,260 @@
+// Closed loop in Bullet: the paper's carry scenario (Fig. 4, Section V-C) on Mistral. The box
+// is taken from its pedestal with both hands, lifted, and carried over a stair step, a slope
+// and a landing; the box's height and distance to the hands are measured by the simulator
+// (an independent reference for "the box is held"), not taken from the controller.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "control/model/data.hpp"
+#include "control/model/kinematics.hpp"
+#include "control/scene/parse.hpp"
+#include "tests/closed_loop/run_scene.hpp"
+
+namespace cm = corniche::model;
+namespace cs = corniche::scene;
+namespace cw = corniche::wholebody;
+namespace cl = corniche::closed_loop;
+
+namespace {
+
+const cm::RobotDescription& mistral() {
+  static const cm::RobotDescription r =
+      cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml");
+  return r;
+}
+
+struct CarryRun {
+  cl::RunResult r;
+  double box_z_min_held = 1e9;  ///< lowest box height over the ground under it while held
+  double hands_box_max = 0.0;   ///< largest distance of the box centre to the hands' midpoint
+  double box_final_z = 0.0;     ///< box centre height at the end, m
+  double final_ground_z = 0.0;  ///< ground height under the final stance, m
+  double held_time = 0.0;       ///< s during which the controller reported the box held
+  int picked_at_stance = -1;    ///< first stance index with the box held
+};
+
+CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, double max_time) {
+  const auto& robot = mistral();
+  corniche::sim::World world(robot, scene);
+  cw::Controller c(robot.model, robot, scene, config);
+  auto m = cw::MeasuredState::zeros(robot.model, robot, scene);
+  cl::measure(world, robot, m);
+  c.reset(m);
+  CarryRun out;
+  cl::RunResult& r = out.r;
+  const bool debug = std::getenv("CL_DEBUG") != nullptr;
+  int lh = -1, rh = -1;
+  for (std::size_t i = 0; i < robot.contacts.size(); ++i) {
+    if (robot.contacts[i].name == "left_hand") lh = robot.contacts[i].frame_id;
+    if (robot.contacts[i].name == "right_hand") rh = robot.contacts[i].frame_id;
+  }
+  cm::Data d(robot.model);
+  double sq = 0.0;
+  long n = 0;
+  const double z0 = world.q()(2);
+  while (world.time() < max_time) {
+    cl::measure(world, robot, m);
+    const auto& cmd = c.update(m, world.time());
+    world.set_position_targets(cmd.q_target, cmd.v_target);
+    world.set_feedforward(cmd.tau);
+    world.step();
+    const auto& s = c.snapshot();
+    const Eigen::Vector3d box = world.objects()[0].pose.translation();
+    if (debug && world.steps() % 100 == 0)
+      std::printf(
+          "t %.2f %s/%s st %d->%d com %.3f %.3f %.3f plan %.3f %.3f %.3f box %.3f %.3f "
+          "%.3f held %d %s\n",
+          world.time(), cw::to_string(s.status), cw::to_string(s.phase), s.stance_index,
+          s.target_stance, s.com_measured.x(), s.com_measured.y(), s.com_measured.z(),
+          s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), box.x(), box.y(), box.z(),
+          s.holding_object, s.failure.c_str());
+    if (world.q()(2) < z0 - 0.35 + 0.0) r.fell = world.q()(2) < 0.4;
+    if (s.plan != nullptr) {
+      const double e = (s.com_measured - s.com_plan).norm();
+      sq += e * e;
+      r.com_max = std::max(r.com_max, e);
+      ++n;
+    }
+    const auto& contacts = world.contacts();
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      if (!contacts[i].in_contact || contacts[i].wrench(2) < 20.0) continue;
+      const auto& surf = robot.contacts[i];
+      Eigen::Matrix2Xd v(2, surf.vertices.size());
+      for (std::size_t k = 0; k < surf.vertices.size(); ++k) v.col(k) = surf.vertices[k].head<2>();
+      ++r.contact_samples;
+      if (!cw::wrench_in_contact_cone(contacts[i].wrench, v, surf.friction, 1e-3))
+        ++r.friction_violations;
+    }
+    if (s.holding_object >= 0) {
+      if (out.picked_at_stance < 0) out.picked_at_stance = s.stance_index;
+      out.held_time += world.options().dt;
+      if (world.steps() % 20 == 0) {
+        cm::forwardKinematics(robot.model, d, world.q());
+        cm::updateFramePlacements(robot.model, d);
+        const Eigen::Vector3d mid = 0.5 * (d.X_world_frame[static_cast<std::size_t>(lh)].p +
+                                           d.X_world_frame[static_cast<std::size_t>(rh)].p);
+        out.hands_box_max = std::max(out.hands_box_max, (box - mid).norm());
+        out.box_z_min_held = std::min(out.box_z_min_held, box.z() - s.com_plan.z());
+      }
+    }
+    if (s.status == cw::Status::Completed) {
+      r.completed = true;
+      break;
+    }
+    if (s.status == cw::Status::Failed || r.fell) {
+      r.failed = true;
+      r.failure = s.failure;
+      break;
+    }
+  }
+  r.sim_time = world.time();
+  r.com_rms = n > 0 ? std::sqrt(sq / n) : 0.0;
+  r.final_stance = c.snapshot().stance_index;
+  out.box_final_z = world.objects()[0].pose.translation().z();
+  return out;
+}
+
+}  // namespace
+
+TEST(ClosedLoopCarry, PicksUpTheBoxAndCarriesItOverStepAndSlope) {
+  const auto s = cs::load_scene(CORNICHE_SOURCE_DIR "/assets/scenes/carry.yaml");
+  const CarryRun c = run_carry(s, cw::ControllerConfig{}, 120.0);
+  const auto& r = c.r;
+  std::printf(
+      "completed %d t %.2f s stance %d com rms %.4f max %.4f friction %ld/%ld held %.1f s "
+      "box final z %.3f hands-box max %.3f\n",
+      r.completed, r.sim_time, r.final_stance, r.com_rms, r.com_max, r.friction_violations,
+      r.contact_samples, c.held_time, c.box_final_z, c.hands_box_max);
+  EXPECT_TRUE(r.completed) << r.failure;
+  EXPECT_FALSE(r.fell);
+  EXPECT_LE(r.com_rms, 0.02);
+  EXPECT_LE(r.friction_ratio(), 0.01);
+}
+
+namespace {
+
+// Mistral facing +x on the floor, a 2 kg box on a pedestal in front of it, another box far
+// away; no contact on the boxes in the stances: the pickup only happens on command.
+cs::Scene pickup_scene() {
+  const std::string text =
+      "name: pickup\n"
+      "terrain:\n"
+      "  - {type: plane, name: floor, friction: 0.8}\n"
+      "  - {type: box, name: pedestal, position: [0.34, 0, 0.35], size: [0.2, 0.28, 0.7], "
+      "friction: 0.8}\n"
+      "objects:\n"
+      "  - {name: box, size: [0.3, 0.3, 0.25], mass: 2.0, friction: 0.8, position: [0.34, 0, "
+      "0.825]}\n"
+      "  - {name: far_box, size: [0.2, 0.2, 0.2], mass: 1.0, friction: 0.8, position: [2.0, 1.0, "
+      "0.1]}\n"
+      "robot:\n  description: " CORNICHE_SOURCE_DIR
+      "/assets/robots/mistral.yaml\n  base: {position: [0, 0]}\n"
+      "stances:\n"
+      "  - contacts:\n"
+      "      - {robot: left_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, "
+      "0]}\n"
+      "      - {robot: right_foot, surface: floor, position: [0.02, -0.09, 0], quaternion: [1, 0, "
+      "0, 0]}\n";
+  return cs::parse_scene(text, "pickup", CORNICHE_SOURCE_DIR "/assets/scenes");
+}
+
+}  // namespace
+
+TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
+  const auto& robot = mistral();
+  const cs::Scene scene = pickup_scene();
+  corniche::sim::WorldOptions wo;
+  if (std::getenv("CL_PLAIN") != nullptr)
+    wo.shared_contact_basis = false, wo.skip_far_plane_pairs = false;
+  corniche::sim::World world(robot, scene, wo);
+  cw::Controller c(robot.model, robot, scene, cw::ControllerConfig{});
+  auto m = cw::MeasuredState::zeros(robot.model, robot, scene);
+  cl::measure(world, robot, m);
+  c.reset(m);
+  const double z0 = world.objects()[0].pose.translation().z();
+  double z_held_max = -1.0, t_picked = -1.0;
+  bool released = false;
+  const bool debug = std::getenv("CL_DEBUG") != nullptr;
+  while (world.time() < 40.0) {
+    cl::measure(world, robot, m);
+    if (world.steps() == 300) {
+      const cw::CommandReply far = c.pickup("far_box");
+      EXPECT_FALSE(far.accepted);
+      EXPECT_NE(far.reason.find("out of reach"), std::string::npos) << far.reason;
+      EXPECT_FALSE(c.pickup("unicorn").accepted);
+      EXPECT_FALSE(c.release("box").accepted);  // nothing held yet
+      const cw::CommandReply r = c.pickup("box");
+      ASSERT_TRUE(r.accepted) << r.reason;
+      EXPECT_FALSE(c.release("box").accepted);  // not held yet: the pickup is under way
+    }
+    const auto& cmd = c.update(m, world.time());
+    world.set_position_targets(cmd.q_target, cmd.v_target);
+    world.set_feedforward(cmd.tau);
+    world.step();
+    const auto& s = c.snapshot();
+    const double z = world.objects()[0].pose.translation().z();
+    if (debug && world.steps() % 100 == 0) {
+      const auto& w2 = world.contacts()[2].wrench;
+      const auto& w3 = world.contacts()[3].wrench;
+      std::printf(
+          "t %.2f %s/%s st %d->%d box %.3f %.3f %.3f held %d lh f %.1f %.1f %.1f (%d) rh f "
+          "%.1f %.1f %.1f (%d) %s\n",
+          world.time(), cw::to_string(s.status), cw::to_string(s.phase), s.stance_index,
+          s.target_stance, world.objects()[0].pose.translation().x(),
+          world.objects()[0].pose.translation().y(), z, s.holding_object, w2(0), w2(1), w2(2),
+          world.contacts()[2].points, w3(0), w3(1), w3(2), world.contacts()[3].points,
+          s.failure.c_str());
+      {
+        cm::Data dd(robot.model);
+        Eigen::VectorXd qc = world.q();
+        qc.tail(robot.model.nj) = cmd.q_target;
+        cm::forwardKinematics(robot.model, dd, qc);
+        cm::updateFramePlacements(robot.model, dd);
+        const int id = robot.model.frameId("l_palm");
+        const double zc = dd.X_world_frame[static_cast<std::size_t>(id)].p.z();
+        cm::forwardKinematics(robot.model, dd, world.q());
+        cm::updateFramePlacements(robot.model, dd);
+        std::printf("   palm z measured %.3f commanded %.3f\n",
+                    dd.X_world_frame[static_cast<std::size_t>(id)].p.z(), zc);
+      }
+      if (std::getenv("CL_BODIES") != nullptr) {
+        cm::Data dd(robot.model);
+        cm::forwardKinematics(robot.model, dd, world.q());
+        cm::updateFramePlacements(robot.model, dd);
+        for (const char* f : {"l_palm", "l_hand", "l_wrist_link", "l_forearm", "l_finger", "r_palm",
+                              "r_hand", "r_forearm"}) {
+          const int id = robot.model.frameId(f);
+          if (id < 0) continue;
+          const auto& X = dd.X_world_frame[static_cast<std::size_t>(id)];
+          std::printf("   %s %.3f %.3f %.3f x %.2f %.2f %.2f y %.2f %.2f %.2f z %.2f %.2f %.2f\n",
+                      f, X.p.x(), X.p.y(), X.p.z(), X.R(0, 0), X.R(1, 0), X.R(2, 0), X.R(0, 1),
+                      X.R(1, 1), X.R(2, 1), X.R(0, 2), X.R(1, 2), X.R(2, 2));
+        }
+      }
+    }
+    ASSERT_NE(s.status, cw::Status::Failed) << s.failure;
+    ASSERT_GT(world.q()(2), 0.5) << "fell at t " << world.time();
+    if (s.holding_object == 0 && t_picked < 0.0) t_picked = world.time();
+    if (s.holding_object == 0) z_held_max = std::max(z_held_max, z);
+    if (!released && t_picked > 0.0 && s.status == cw::Status::Completed) {
+      // Lifted and held: put it back.
+      const cw::CommandReply r = c.release("");
+      ASSERT_TRUE(r.accepted) << r.reason;
+      released = true;
+    }
+    if (released && s.status == cw::Status::Completed) break;
+  }
+  const double z_end = world.objects()[0].pose.translation().z();
+  std::printf("picked at %.2f s, box z: start %.3f, highest held %.3f, end %.3f (t %.2f s)\n",
+              t_picked, z0, z_held_max, z_end, world.time());
+  EXPECT_GT(t_picked, 0.0);
+  EXPECT_TRUE(released);
+  EXPECT_EQ(c.snapshot().status, cw::Status::Completed) << c.snapshot().failure;
+  EXPECT_EQ(c.snapshot().holding_object, -1);
+  // Lifted off the pedestal by about the lift height, then back on it (not dropped).
+  EXPECT_GT(z_held_max, z0 + 0.5 * cw::ControllerConfig{}.machine.lift_height);
+  EXPECT_NEAR(z_end, z0, 0.02);
+}
