@@ -10,6 +10,19 @@ Condensed::Condensed(int samples, int controls_per_sample)
       D(Eigen::MatrixXd::Zero(6, controls_per_sample)),
       D_next(Eigen::MatrixXd::Zero(6, controls_per_sample)) {}
 
+void condense_gradient(const std::vector<Matrix6d>& A, const std::vector<Eigen::MatrixXd>& B,
+                       const std::vector<Vector6d>& free, const std::vector<Vector6d>& ref,
+                       const Vector6d& wx, Eigen::VectorXd& g) {
+  const int K = static_cast<int>(B.size()), nu = static_cast<int>(B[0].cols());
+  const auto W = wx.asDiagonal();
+  // λ_{K−1} = W (x̂_K − X̄_K), λ_j = A_{j+1}ᵀ λ_{j+1} + W (x̂_{j+1} − X̄_{j+1}), g_j = B_jᵀ λ_j
+  Vector6d lambda = W * (free[K] - ref[K]);
+  for (int j = K - 1; j >= 0; --j) {
+    if (j < K - 1) lambda = A[j + 1].transpose() * lambda + W * (free[j + 1] - ref[j + 1]);
+    g.segment(j * nu, nu).noalias() = B[j].transpose() * lambda;
+  }
+}
+
 void condense(const std::vector<Matrix6d>& A, const std::vector<Eigen::MatrixXd>& B,
               const std::vector<Vector6d>& free, const std::vector<Vector6d>& ref,
               const Vector6d& wx, const Eigen::VectorXd& wu, Condensed& ws, Eigen::MatrixXd& H,

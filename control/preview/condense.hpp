@@ -23,6 +23,12 @@ struct Condensed {
 /// Writes Q = Ψᵀ W_x Ψ + W_u into the lower triangle of H (K nu x K nu) and v = Ψᵀ W_x (free − X̄)
 /// into g (K nu). A, B, free (K+1, free response x̂ with x̂_0 = x0), ref (K+1, entry 0 unused).
 /// `wx` (6) is the per-state weight, `wu` (nu) the per-control weight of one sample.
+/// Writes only g = Ψᵀ W_x (free − X̄) (K nu) by the backward λ recursion: the gradient of the
+/// structured path, whose Hessian factor comes from qp::CondensedFactor instead of H.
+void condense_gradient(const std::vector<Matrix6d>& A, const std::vector<Eigen::MatrixXd>& B,
+                       const std::vector<Vector6d>& free, const std::vector<Vector6d>& ref,
+                       const Vector6d& wx, Eigen::VectorXd& g);
+
 void condense(const std::vector<Matrix6d>& A, const std::vector<Eigen::MatrixXd>& B,
               const std::vector<Vector6d>& free, const std::vector<Vector6d>& ref,
               const Vector6d& wx, const Eigen::VectorXd& wu, Condensed& ws, Eigen::MatrixXd& H,

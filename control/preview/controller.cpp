@@ -11,6 +11,7 @@
 #include "control/preview/grid.hpp"
 #include "control/preview/rows.hpp"
 #include "control/preview/static_check.hpp"
+#include "control/qp/condensed_factor.hpp"
 
 namespace corniche::preview {
 namespace {
@@ -41,12 +42,14 @@ struct PreviewController::Workspace {
         problem(qp_dimensions(s)),
         solver(qp_dimensions(s), s.qp),
         condensed(s.samples, 6 * s.max_contacts),
+        factor(s.samples, 6, 6 * s.max_contacts),
         statics(s.max_contacts, s.max_edges, s.qp) {
     times.reserve(K + 1);
     knowns.resize(K);
     jump.resize(K);
     slot_ids.assign(K * S, -1);
     previous_ids.assign(K * S, -2);
+    written_ids.assign(K * S, -1);
     solved_ids.assign(K * S, -2);
     solved_times.assign(K + 1, 0.0);
     old_rows.assign(K * S * (4 + E), qp::RowState::Inactive);
@@ -76,6 +79,7 @@ struct PreviewController::Workspace {
   std::vector<Vector6d> jump;        // K: state jump at t_k (mass change)
   std::vector<int> slot_ids;         // K*S: contact of each slot, −1 if unused
   std::vector<int> previous_ids;     // K*S: of the previous replan (constraint rows reuse)
+  std::vector<int> written_ids;      // K*S: contact whose rows are in problem.A, −1 if none
   // The last successful solve's slots and grid, to carry its working set over by time.
   std::vector<int> solved_ids;       // K*S
   std::vector<double> solved_times;  // K+1
@@ -93,6 +97,9 @@ struct PreviewController::Workspace {
   qp::Problem problem;
   qp::Solver solver;
   Condensed condensed;
+  qp::CondensedFactor factor;  // structured path: Riccati factor of H, computed in the solver
+  Eigen::MatrixXd F;           // last_problem() only: the factor again, to form H = F Fᵀ
+  bool hessian_stale = false;  // problem.H not formed by the last replan (last_problem forms it)
   StaticCheck statics;
   Eigen::VectorXd U;        // K*nu solution
   Eigen::VectorXd wu;       // nu: W_u of one sample
@@ -113,7 +120,16 @@ void PreviewController::reset_warm_start() {
   w_->solver.reset_working_set();
 }
 const qp::Problem& PreviewController::last_problem() const {
-  return w_->problem;
+  Workspace& w = *w_;
+  if (w.hessian_stale) {  // tests and benchmarks only (allocates): form H = F Fᵀ
+    const int n = static_cast<int>(w.problem.g.size());
+    w.F.setZero(n, n);
+    w.factor.compute(w.F);
+    const Eigen::MatrixXd Fu = w.F.triangularView<Eigen::Upper>();
+    w.problem.H.noalias() = Fu * Fu.transpose();
+    w.hessian_stale = false;
+  }
+  return w.problem;
 }
 bool PreviewController::replan_due(double t) const {
   return !w_->has_plan || t - w_->last_replan >= w_->settings.replan_period - 1e-12;
@@ -369,7 +385,17 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
 
   // --- Stage 4: condensed cost (eqs. 8, 15).
   qp::Problem& qp = w.problem;
-  condense(w.A, w.B, w.free, w.ref, Wx, wu, w.condensed, qp.H, qp.g);
+  if (st.structured_qp) {
+    condense_gradient(w.A, w.B, w.free, w.ref, Wx, qp.g);
+    for (int k = 0; k < K; ++k) {
+      w.factor.A[k] = w.A[k];
+      w.factor.B[k] = w.B[k];
+      w.factor.W[k] = Wx.asDiagonal();
+      w.factor.R[k] = wu.asDiagonal();
+    }
+  } else {
+    condense(w.A, w.B, w.free, w.ref, Wx, wu, w.condensed, qp.H, qp.g);
+  }
   if (wt.yaw_rate > 0.0) {
     // (L̇3)² ≈ (c u + d)² with r from the reference at the sample midpoint (linear in u).
     for (int k = 0; k < K; ++k) {
@@ -388,9 +414,18 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
       const double d =
           kn.ext_moment.z() - r_ref.x() * kn.ext_force.y() + r_ref.y() * kn.ext_force.x();
       const double wk = wt.yaw_rate * kn.duration;
-      qp.H.block(k * nu, k * nu, nu, nu).noalias() += wk * w.yaw_row * w.yaw_row.transpose();
+      if (st.structured_qp)
+        w.factor.R[k].noalias() += wk * w.yaw_row * w.yaw_row.transpose();
+      else
+        qp.H.block(k * nu, k * nu, nu, nu).noalias() += wk * w.yaw_row * w.yaw_row.transpose();
       qp.g.segment(k * nu, nu) += wk * d * w.yaw_row;
     }
+  }
+  if (st.structured_qp) {
+    const int stage = w.factor.compute(w.solver.factor_storage(K * nu));
+    if (stage >= 0)
+      return fail(Status::SolverFailure, "preview cost not positive definite at sample %d", stage);
+    w.hessian_stale = true;
   }
 
   // --- Stage 5: constraints (3), (9)–(11) in local contact frames. Rows only change with the
@@ -399,8 +434,15 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   for (int i = 0; i < K * S; ++i) rows_changed |= w.slot_ids[i] != w.previous_ids[i];
   const int rows_per_slot = 4 + E;
   if (rows_changed) {
-    qp.A.setZero();
-    qp.A_eq.setZero();
+    // clear only the blocks written before (A is large and almost all zero)
+    for (int k = 0; k < K; ++k)
+      for (int s = 0; s < S; ++s) {
+        const int slot = k * S + s;
+        if (w.written_ids[slot] < 0) continue;
+        qp.A.block(slot * rows_per_slot, slot * 6, rows_per_slot, 6).setZero();
+        qp.A_eq.block<1, 3>(k, slot * 6).setZero();
+        w.written_ids[slot] = -1;
+      }
     qp.l.setConstant(-kInf);
     qp.u.setConstant(kInf);
     qp.lb.setConstant(-kInf);
@@ -409,6 +451,7 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
         const ContactModel& c = sch.contacts[w.slot_ids[k * S + s]];
         const int col = (k * S + s) * 6, row = (k * S + s) * rows_per_slot;
         write_contact_rows(c, col, row, qp.A, qp.l, qp.u, qp.lb);
+        w.written_ids[k * S + s] = w.slot_ids[k * S + s];
         // (3) Σ_i w3 · (R_i f̃_i) = F3_k
         qp.A_eq.block<1, 3>(k, col) = (R * c.rotation).row(2);
       }
@@ -422,7 +465,9 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   unsigned changed = qp::UpdateHessian | qp::UpdateVectors;
   if (rows_changed) changed |= qp::UpdateConstraints;
   if (st.qp.warm_start && st.shift_warm_start && w.has_solution) w.shift_working_set();
-  const qp::Result res = w.solver.solve(qp, changed);
+  const qp::Result res = st.structured_qp
+                             ? w.solver.solve_factored_in_place(qp, qp::Triangle::Upper, changed)
+                             : w.solver.solve(qp, changed);
   ReplanResult out;
   out.build_ms = build_ms;
   out.solve_ms = ms_since(t_start) - build_ms;

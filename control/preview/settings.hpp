@@ -43,6 +43,11 @@ struct Settings {
   /// Warm start: carry the previous working set over by time (sample k takes the rows its
   /// contacts had in the old sample at the same time) rather than by row index.
   bool shift_warm_start = true;
+  /// Structured solve: the factor of the condensed Hessian comes from a backward Riccati
+  /// recursion (qp::CondensedFactor, O(K² nu² ·6)) and the QP is solved by
+  /// Solver::solve_factored; H itself is never formed. false forms H (condense) and lets the
+  /// solver factorise it densely (O(K³ nu³)): the reference path, same optimum.
+  bool structured_qp = true;
   qp::Settings qp;  ///< warm start on by default
 };
 

@@ -18,8 +18,8 @@ CondensedFactor::CondensedFactor(int stages, int states, int controls)
       S_(Eigen::MatrixXd::Zero(controls, states)),
       Rt_(Eigen::MatrixXd::Zero(controls, controls)),
       Lam_(Eigen::MatrixXd::Zero(controls, controls)),
-      T_(Eigen::MatrixXd::Zero(states, controls)),
-      T_next_(Eigen::MatrixXd::Zero(states, controls)),
+      T_(Eigen::MatrixXd::Zero(states, stages * controls)),
+      T_next_(Eigen::MatrixXd::Zero(states, stages * controls)),
       Zt_(stages, Eigen::MatrixXd::Zero(states, controls)) {}
 
 int CondensedFactor::compute(Eigen::Ref<Eigen::MatrixXd> F) {
@@ -46,16 +46,17 @@ int CondensedFactor::compute(Eigen::Ref<Eigen::MatrixXd> F) {
     PA_ = P_.transpose();  // keep P symmetric against rounding
     P_ = 0.5 * (P_ + PA_);
   }
-  // blocks above the diagonal: F_ik = B_iᵀ A_{i+1}ᵀ ⋯ A_{k−1}ᵀ Z_kᵀ (i < k)
-  for (int k = 1; k < K; ++k) {
-    T_ = Zt_[k];
-    for (int i = k - 1; i >= 0; --i) {
-      F.block(i * nu, k * nu, nu, nu).noalias() = B[i].transpose() * T_;
-      if (i > 0) {
-        T_next_.noalias() = A[i].transpose() * T_;
-        T_.swap(T_next_);
-      }
-    }
+  // blocks above the diagonal, one row block at a time: F_ik = B_iᵀ T_ik (i < k) with
+  // T_ik = A_{i+1}ᵀ ⋯ A_{k−1}ᵀ Z_kᵀ, i.e. T_{i,i+1} = Z_{i+1}ᵀ and T_ik = A_{i+1}ᵀ T_{i+1,k}:
+  // two wide products per row block instead of K²/2 small ones
+  for (int i = K - 2; i >= 0; --i) {
+    const int c0 = (i + 1) * nu, m = (K - 1 - i) * nu;
+    if (m > nu)
+      T_next_.middleCols(c0 + nu, m - nu).noalias() =
+          A[i + 1].transpose() * T_.middleCols(c0 + nu, m - nu);
+    T_next_.middleCols(c0, nu) = Zt_[i + 1];
+    T_.swap(T_next_);
+    F.block(i * nu, c0, nu, m).noalias() = B[i].transpose() * T_.middleCols(c0, m);
   }
   return -1;
 }

@@ -38,8 +38,9 @@ class CondensedFactor {
 
  private:
   int K_, nx_, nu_;
-  Eigen::MatrixXd P_, PA_, PB_, S_, Rt_, Lam_, T_, T_next_;  // nx/nu-sized scratch
-  std::vector<Eigen::MatrixXd> Zt_;                          // (K) nx x nu: Z_kᵀ
+  Eigen::MatrixXd P_, PA_, PB_, S_, Rt_, Lam_;  // nx/nu-sized scratch
+  Eigen::MatrixXd T_, T_next_;                  // nx x K nu: T_ik for the current row block i
+  std::vector<Eigen::MatrixXd> Zt_;             // (K) nx x nu: Z_kᵀ
 };
 
 }  // namespace corniche::qp

@@ -289,21 +289,23 @@ struct Solver::Workspace {
     return 0.5 * quad + p.g.dot(x_out.head(n));
   }
 
-  // Copies a caller's factor into L; returns a message if it is not usable.
-  const char* load_factor(const Eigen::Ref<const Eigen::MatrixXd>& F, Triangle triangle) {
+  // Copies a caller's factor into L (F null: already there); returns a message if unusable.
+  const char* load_factor(const Eigen::Ref<const Eigen::MatrixXd>* F, Triangle triangle) {
     const int n = dims.n;
-    if (F.rows() != n || F.cols() != n) return say("factor is not n x n (n = %d)", n);
+    if (F && (F->rows() != n || F->cols() != n)) return say("factor is not n x n (n = %d)", n);
     const bool up = triangle == Triangle::Upper;
+    if (F)
+      for (int c = 0; c < n; ++c) {
+        const int lo = up ? 0 : c, len = up ? c + 1 : n - c;
+        if (!F->col(c).segment(lo, len).allFinite())
+          return say("factor column %d is not finite", c);
+        L.col(c).segment(lo, len) = F->col(c).segment(lo, len);
+      }
     double dmax = 0.0;
-    for (int c = 0; c < n; ++c) {
-      const int lo = up ? 0 : c, len = up ? c + 1 : n - c;
-      if (!F.col(c).segment(lo, len).allFinite()) return say("factor column %d is not finite", c);
-      L.col(c).segment(lo, len) = F.col(c).segment(lo, len);
-      dmax = std::max(dmax, std::abs(F(c, c)));
-    }
+    for (int c = 0; c < n; ++c) dmax = std::max(dmax, std::abs(L(c, c)));
     for (int c = 0; c < n; ++c)
-      if (!(F(c, c) > 1e-8 * dmax))
-        return say("factor diagonal %d = %g is not positive (relative to %g)", c, F(c, c), dmax);
+      if (!(L(c, c) > 1e-8 * dmax))
+        return say("factor diagonal %d = %g is not positive (relative to %g)", c, L(c, c), dmax);
     source = up ? Source::GivenUpper : Source::GivenLower;
     proximal = false;
     eps = 0.0;
@@ -648,16 +650,27 @@ Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
 
 Result Solver::solve(const Problem& problem, unsigned changed) {
-  return solve_impl(problem, nullptr, Triangle::Lower, changed);
+  return solve_impl(problem, nullptr, false, Triangle::Lower, changed);
 }
 
 Result Solver::solve_factored(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& F,
                               Triangle triangle, unsigned changed) {
-  return solve_impl(problem, &F, triangle, changed);
+  return solve_impl(problem, &F, false, triangle, changed);
+}
+
+Eigen::Ref<Eigen::MatrixXd> Solver::factor_storage(int n) {
+  w_->factor_valid = false;
+  w_->ws_valid = false;
+  return w_->L.topLeftCorner(std::clamp(n, 0, w_->max.n), std::clamp(n, 0, w_->max.n));
+}
+
+Result Solver::solve_factored_in_place(const Problem& problem, Triangle triangle,
+                                       unsigned changed) {
+  return solve_impl(problem, nullptr, true, triangle, changed);
 }
 
 Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>* F,
-                          Triangle triangle, unsigned changed) {
+                          bool in_place, Triangle triangle, unsigned changed) {
   using Source = Workspace::Source;
   const auto t0 = std::chrono::steady_clock::now();
   Workspace& w = *w_;
@@ -672,14 +685,21 @@ Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::
   };
 
   const Dimensions d = problem.dimensions();
+  const bool given = F != nullptr || in_place;
   const Source source =
-      F == nullptr ? Source::Own
-                   : (triangle == Triangle::Upper ? Source::GivenUpper : Source::GivenLower);
-  const bool was_valid = w.factor_valid && w.structure_valid && d.n == w.dims.n &&
-                         d.n_eq == w.dims.n_eq && d.n_ineq == w.dims.n_ineq && w.source == source;
-  if (!was_valid) changed = UpdateAll;
+      !given ? Source::Own
+             : (triangle == Triangle::Upper ? Source::GivenUpper : Source::GivenLower);
+  // same sizes and factor source as the last solve: the row structure may be kept; a factor
+  // invalidated since (factor_storage) is reloaded
+  const bool same_shape = w.structure_valid && d.n == w.dims.n && d.n_eq == w.dims.n_eq &&
+                          d.n_ineq == w.dims.n_ineq && w.source == source;
+  const bool was_valid = same_shape && w.factor_valid;
+  if (!same_shape)
+    changed = UpdateAll;
+  else if (!w.factor_valid)
+    changed |= UpdateHessian;
   w.iterations = 0;
-  if (const char* bad = w.validate(problem, changed, F == nullptr)) {
+  if (const char* bad = w.validate(problem, changed, !given)) {
     w.factor_valid = w.structure_valid = w.ws_valid = false;
     return finish(Status::InvalidInput, bad);
   }
@@ -692,7 +712,7 @@ Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::
   const int n = d.n;
 
   // declared changes whose data are in fact identical keep the factor and the working set
-  if ((changed & UpdateConstraints) && was_valid && w.same_constraints(problem))
+  if ((changed & UpdateConstraints) && same_shape && w.same_constraints(problem))
     changed &= ~unsigned(UpdateConstraints);
   if ((changed & UpdateHessian) && was_valid && source == Source::Own && w.same_hessian(problem))
     changed &= ~unsigned(UpdateHessian);
@@ -703,10 +723,10 @@ Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::
     w.structure_valid = true;
     w.ws_valid = false;
   }
-  if ((changed & UpdateHessian) && F != nullptr) {
+  if ((changed & UpdateHessian) && given) {
     w.ws_valid = false;
     w.factor_valid = false;
-    if (const char* bad = w.load_factor(*F, triangle)) {
+    if (const char* bad = w.load_factor(F, triangle)) {
       w.structure_valid = false;
       return finish(Status::InvalidInput, bad);
     }

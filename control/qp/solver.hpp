@@ -109,6 +109,15 @@ class Solver {
   Result solve_factored(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>& factor,
                         Triangle triangle, unsigned changed = UpdateAll);
 
+  /// The solver's own factor storage (n x n, n ≤ max n): a caller may write its factor there
+  /// (e.g. CondensedFactor::compute(solver.factor_storage(n))) and call solve_factored_in_place,
+  /// which saves the copy of solve_factored. Invalidates the current factor.
+  Eigen::Ref<Eigen::MatrixXd> factor_storage(int n);
+  /// solve_factored with the factor already in factor_storage(n). Only its diagonal is checked;
+  /// a non-finite entry elsewhere ends with a failure status and a finite x, never garbage.
+  Result solve_factored_in_place(const Problem& problem, Triangle triangle,
+                                 unsigned changed = UpdateAll);
+
   /// Solution (n of the last problem). After a failure: the last iterate, finite.
   Eigen::Map<const Eigen::VectorXd> x() const;
   /// Equality multipliers (n_eq). Lagrangian ½xᵀHx+gᵀx + y_eqᵀ(A_eq x-b_eq) + y_ineqᵀAx + y_bᵀx.
@@ -139,7 +148,7 @@ class Solver {
   struct Workspace;
   std::unique_ptr<Workspace> w_;
   Result solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::MatrixXd>* factor,
-                    Triangle triangle, unsigned changed);
+                    bool in_place, Triangle triangle, unsigned changed);
 };
 
 /// KKT residuals of a candidate solution, each relative (divided by the scale of its terms).

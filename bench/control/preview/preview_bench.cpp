@@ -60,7 +60,8 @@ void record(benchmark::State& state, const char* name, std::vector<double>& ms, 
 }
 
 void BM_Replan(benchmark::State& state) {
-  const Case c = make_case(static_cast<int>(state.range(0)));
+  Case c = make_case(static_cast<int>(state.range(0)));
+  c.settings.structured_qp = state.range(1) != 0;  // 0: the dense reference path
   PreviewController ctl(c.settings);
   PreviewPlan plan = ctl.make_plan();
   MeasuredState m;
@@ -94,8 +95,10 @@ void BM_Replan(benchmark::State& state) {
   state.counters["variables"] = ctl.last_problem().g.size();
 }
 
-BENCHMARK(BM_Replan)->ArgName("case")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(
-    benchmark::kMillisecond);
+BENCHMARK(BM_Replan)
+    ->ArgNames({"case", "structured"})
+    ->ArgsProduct({{0, 1, 2, 3}, {1, 0}})
+    ->Unit(benchmark::kMillisecond);
 
 #ifdef CORNICHE_BENCH_IPOPT
 // The same receding-horizon problems solved by IPOPT: iteration time = our build + IPOPT solve.

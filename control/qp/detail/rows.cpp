@@ -27,28 +27,40 @@ void RowTable::set_matrices(const Problem& p) {
     last_[r] = r;
     norm_[r] = 1.0;
   }
-  int nnz = 0;
-  for (int g = 0; g < n_ineq_ + n_eq_; ++g) {
-    start_[g] = nnz;
-    const bool eq = g >= n_ineq_;
-    const int i = eq ? g - n_ineq_ : g;
+  // Two sweeps down the columns (A and A_eq are column-major: a row-wise scan would stride
+  // through memory): count the non-zeros of every row, then fill the rows in column order, so
+  // that each row's columns come out sorted.
+  const int general = n_ineq_ + n_eq_;
+  for (int g = 0; g <= general; ++g) start_[g] = 0;
+  for (int c = 0; c < n_; ++c) {
+    for (int i = 0; i < n_ineq_; ++i) start_[i + 1] += p.A(i, c) != 0.0;
+    for (int i = 0; i < n_eq_; ++i) start_[n_ineq_ + i + 1] += p.A_eq(i, c) != 0.0;
+  }
+  for (int g = 0; g < general; ++g) start_[g + 1] += start_[g];
+  // fill, using first_ of the general rows as the running insertion point
+  int* next = first_.data() + n_;
+  for (int g = 0; g < general; ++g) next[g] = start_[g];
+  auto put = [&](int g, int c, double a) {
+    col_[next[g]] = c;
+    val_[next[g]] = a;
+    ++next[g];
+  };
+  for (int c = 0; c < n_; ++c) {
+    const double* a = p.A.col(c).data();
+    for (int i = 0; i < n_ineq_; ++i)
+      if (a[i] != 0.0) put(i, c, a[i]);
+    const double* e = p.A_eq.col(c).data();
+    for (int i = 0; i < n_eq_; ++i)
+      if (e[i] != 0.0) put(n_ineq_ + i, c, e[i]);
+  }
+  for (int g = 0; g < general; ++g) {
+    const int b = start_[g], e = start_[g + 1];
     double sq = 0.0;
-    int first = n_, last = -1;
-    for (int c = 0; c < n_; ++c) {
-      const double a = eq ? p.A_eq(i, c) : p.A(i, c);
-      if (a == 0.0) continue;
-      if (first == n_) first = c;
-      last = c;
-      col_[nnz] = c;
-      val_[nnz] = a;
-      ++nnz;
-      sq += a * a;
-    }
-    first_[n_ + g] = first;
-    last_[n_ + g] = last;
+    for (int k = b; k < e; ++k) sq += val_[k] * val_[k];
+    first_[n_ + g] = e > b ? col_[b] : n_;
+    last_[n_ + g] = e > b ? col_[e - 1] : -1;
     norm_[n_ + g] = std::sqrt(sq);
   }
-  start_[n_ineq_ + n_eq_] = nnz;
 }
 
 void RowTable::set_vectors(const Problem& p) {

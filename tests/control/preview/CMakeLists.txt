@@ -5,6 +5,8 @@ corniche_add_test(NAME preview_flywheel_test SOURCES flywheel_test.cpp LIBS corn
 if(TARGET corniche_qp_reference)
   corniche_add_test(NAME preview_ipopt_test SOURCES ipopt_test.cpp
                     LIBS corniche_preview corniche_qp_reference LABELS unit TIMEOUT 120)
+  corniche_add_test(NAME preview_structured_test SOURCES structured_test.cpp
+                    LIBS corniche_preview corniche_qp_reference LABELS unit TIMEOUT 120)
 endif()
 corniche_add_test(NAME preview_no_allocation_test SOURCES no_allocation_test.cpp
                   LIBS corniche_preview corniche_test_allocation LABELS unit TIMEOUT 60)

@@ -43,5 +43,44 @@ TEST(PreviewNoAllocation, ReplanNeverAllocates) {
   EXPECT_EQ(r.status, Status::InvalidInput);
 }
 
+// The structured and the dense solve paths at the sizes the closed loop and the benchmark use:
+// 20 samples with the default 4 slots (2 padded while walking) and 40 samples x 4 contacts
+// (structured path only there: the dense reference path's Cholesky of a 960 x 960 H lets
+// Eigen's product blocking reach the heap).
+TEST(PreviewNoAllocation, BothSolvePathsAtLargeSizesNeverAllocate) {
+  ASSERT_TRUE(test::allocation_counting_works());
+  struct Config {
+    std::vector<stance::Stance> stances;
+    int samples;
+  };
+  const Config configs[] = {{testing::walking_stances(6), 20},
+                            {testing::four_contact_stances(), 40}};
+  for (const Config& cfg : configs) {
+    const Schedule s =
+        make_schedule(testing::timed(cfg.stances), testing::kMass, {0, 0, -9.81}, {});
+    for (const bool structured : {true, false}) {
+      if (!structured && cfg.samples > 20) continue;
+      Settings set;
+      set.samples = cfg.samples;
+      set.max_contacts = 4;
+      set.structured_qp = structured;
+      PreviewController c(set);
+      PreviewPlan plan = c.make_plan();
+      MeasuredState m;
+      m.com = s.com_reference.points.front();
+      int ok = 0, replans = 0;
+      for (double t = 0.0; t < 1.0; t += 0.1, ++replans) {
+        ReplanResult r;
+        EXPECT_EQ(test::allocations_during([&] { r = c.replan(s, t, m, plan); }), 0)
+            << "K " << cfg.samples << " structured " << structured << " t = " << t;
+        ok += r.ok();
+        const PlanPoint q = plan.sample(t + 0.1);
+        m = {q.com, q.com_velocity, q.angular_momentum};
+      }
+      EXPECT_EQ(ok, replans);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace corniche::preview

@@ -160,6 +160,35 @@ TEST(SolveFactored, LowerFactorAndWarmStartWithANewFactor) {
   EXPECT_LE((warm.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + cold.x().norm()));
 }
 
+TEST(SolveFactored, InPlaceFactorGivesTheSameSolution) {
+  std::mt19937 rng(16);
+  Mpc mpc(12, 6, 12, rng);
+  const int n = 144;
+  Eigen::MatrixXd F(n, n);
+  ASSERT_EQ(mpc.cf.compute(F), -1);
+  Problem p = mpc_problem(mpc, rng);
+  Solver copy(p.dimensions()), in_place(p.dimensions());
+  ASSERT_EQ(copy.solve_factored(p, F, Triangle::Upper).status, Status::Optimal);
+  ASSERT_EQ(mpc.cf.compute(in_place.factor_storage(n)), -1);
+  const Result r = in_place.solve_factored_in_place(p, Triangle::Upper, UpdateHessian);
+  ASSERT_EQ(r.status, Status::Optimal) << r.message;
+  EXPECT_EQ((in_place.x() - copy.x()).lpNorm<Eigen::Infinity>(), 0.0);
+  // new vectors, same factor: kept (no rewrite), same answer as a fresh solve
+  p.g *= -0.7;
+  ASSERT_EQ(in_place.solve_factored_in_place(p, Triangle::Upper, UpdateVectors).status,
+            Status::Optimal);
+  Solver fresh(p.dimensions());
+  ASSERT_EQ(fresh.solve(p).status, Status::Optimal);
+  EXPECT_LE((in_place.x() - fresh.x()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + fresh.x().norm()));
+  // a NaN written in place ends with a failure status and a finite x
+  auto L = in_place.factor_storage(n);
+  ASSERT_EQ(mpc.cf.compute(L), -1);
+  L(3, 100) = NAN;
+  const Result bad = in_place.solve_factored_in_place(p, Triangle::Upper, UpdateVectors);
+  EXPECT_NE(bad.status, Status::Optimal);
+  EXPECT_TRUE(in_place.x().allFinite());
+}
+
 TEST(SolveFactored, RejectsABadFactor) {
   std::mt19937 rng(15);
   Mpc mpc(3, 6, 6, rng);

@@ -89,6 +89,14 @@ TEST(NoAllocation, CondensedFactorAndSolveFactoredNeverAllocate) {
   EXPECT_EQ(st, Status::Optimal);
   EXPECT_EQ(solve(UpdateHessian | UpdateVectors), 0) << "warm, new factor";
   EXPECT_EQ(st, Status::Optimal);
+  EXPECT_EQ(
+      test::allocations_during([&] {
+        bad = cf.compute(s.factor_storage(n));
+        st = s.solve_factored_in_place(p, Triangle::Upper, UpdateHessian | UpdateVectors).status;
+      }),
+      0)
+      << "in place";
+  EXPECT_EQ(st, Status::Optimal);
 }
 
 }  // namespace
