@@ -104,6 +104,7 @@ ScriptStep parse_step(const YAML::Node& n, const std::string& where) {
       if (e.IsMap()) {
         if (e["code"]) s.expect_code = text(e["code"], where + ".expect.code");
         if (e["field"]) s.expect_field = text(e["field"], where + ".expect.field");
+        if (e["message"]) s.expect_message = text(e["message"], where + ".expect.message");
       } else {
         s.expect_code = text(e, where + ".expect");
       }
@@ -363,12 +364,14 @@ ScriptResult run_script(
           return fail(i, e.what());
         }
         if (rep.code != st.expect_code ||
-            (!st.expect_field.empty() && rep.field != st.expect_field)) {
-          return fail(i, "expected reply " + st.expect_code +
-                             (st.expect_field.empty() ? "" : " on field " + st.expect_field) +
-                             ", got " + rep.code +
-                             (rep.field.empty() ? "" : " on field " + rep.field) +
-                             (rep.message.empty() ? "" : ": " + rep.message));
+            (!st.expect_field.empty() && rep.field != st.expect_field) ||
+            rep.message.find(st.expect_message) == std::string::npos) {
+          return fail(
+              i, "expected reply " + st.expect_code +
+                     (st.expect_field.empty() ? "" : " on field " + st.expect_field) +
+                     (st.expect_message.empty() ? "" : " saying '" + st.expect_message + "'") +
+                     ", got " + rep.code + (rep.field.empty() ? "" : " on field " + rep.field) +
+                     (rep.message.empty() ? "" : ": " + rep.message));
         }
         break;
       }

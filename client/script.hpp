@@ -44,8 +44,9 @@ struct ScriptStep {
   std::string description;  ///< short text for the progress bar and the report
   CommandSpec command;
   std::string expect_code = "accepted";
-  std::string expect_field;  ///< empty: any
-  std::string event;         ///< WaitEvent kind
+  std::string expect_field;    ///< empty: any
+  std::string expect_message;  ///< text the reply's message must contain; empty: any
+  std::string event;           ///< WaitEvent kind
   std::optional<int> event_stance;
   std::string event_subject;
   Condition condition;

@@ -71,6 +71,7 @@ struct Loop::Impl {
   std::unique_ptr<JournalWriter> journal;
   std::deque<JournalEntry> scheduled;
   std::vector<PendingCommand> pending;
+  SnapshotPool pool;
   std::atomic<bool> stop{false};
 
   std::uint64_t tick = 0;  // physics steps since start
@@ -211,7 +212,7 @@ struct Loop::Impl {
   }
 
   void publish() {
-    auto s = std::make_shared<Snapshot>();
+    std::shared_ptr<Snapshot> s = pool.acquire();  // recycled: the assignments below reuse storage
     s->step = step;
     s->sim_time = static_cast<double>(step) * dt;
     s->dt = dt;

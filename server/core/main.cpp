@@ -79,6 +79,17 @@ int main(int argc, char** argv) {
   app.add_flag("--no-joint-states", no_joint_states, "do not publish rt/joint_states");
   app.add_option("--assets", assets, "assets folder (scenes/<name>.yaml)")->capture_default_str();
   app.add_option("--web-root", web_root, "folder served over HTTP")->capture_default_str();
+  // Frames for the viewer; each flag wins over its environment variable (same checks).
+  std::string render_backend, render_size, render_fps, jpeg_quality;
+  app.add_option(
+      "--render-backend", render_backend,
+      "offscreen renderer: osmesa | egl (default $CORNICHE_RENDER_BACKEND, else osmesa)");
+  app.add_option("--render-size", render_size,
+                 "frame size WxH, 16..4096 each (default $CORNICHE_RENDER_SIZE, else 640x480)");
+  app.add_option("--render-fps", render_fps,
+                 "frames per second, 1..120 (default $CORNICHE_RENDER_FPS, else 30)");
+  app.add_option("--jpeg-quality", jpeg_quality,
+                 "JPEG quality, 1..100 (default $CORNICHE_JPEG_QUALITY, else 80)");
   CLI11_PARSE(app, argc, argv);
 
   if (!proto::valid_instance_name(instance)) {
@@ -86,6 +97,23 @@ int main(int argc, char** argv) {
               << "': use 1-64 characters from [A-Za-z0-9_-]\n";
     return 2;
   }
+#ifdef CORNICHE_WITH_HTTP
+  http::RenderStreamOptions render_options;
+  try {
+    render_options = http::RenderStreamOptions::from_env();
+    if (!render_backend.empty()) render_options.set_backend(render_backend, "--render-backend");
+    if (!render_size.empty()) render_options.set_size(render_size, "--render-size");
+    if (!render_fps.empty()) render_options.set_fps(render_fps, "--render-fps");
+    if (!jpeg_quality.empty()) render_options.set_jpeg_quality(jpeg_quality, "--jpeg-quality");
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "corniche-server: " << e.what() << "\n";
+    return 2;
+  }
+#else
+  if (!render_backend.empty() || !render_size.empty() || !render_fps.empty() ||
+      !jpeg_quality.empty())
+    spdlog::info("built without HTTP: the render flags are ignored");
+#endif
   try {
     core::LoopConfig cfg;
     cfg.clock = *core::clock_mode_from_string(clock);
@@ -139,7 +167,7 @@ int main(int argc, char** argv) {
       viewer = std::make_unique<http::ViewerService>(vo, loop.snapshots(), loop.commands(),
                                                      &loop.events(), nullptr);
       spdlog::info("viewer on http://{}:{}/", bind, viewer->port());
-      frames = http::try_start_render_stream(loop.snapshots(), *viewer);
+      frames = http::try_start_render_stream(loop.snapshots(), *viewer, render_options);
     }
 #else
     if (http != 0) spdlog::info("built without HTTP: --http {} ignored", http);

@@ -113,6 +113,26 @@ struct Snapshot {
   std::shared_ptr<const PlanView> plan;               ///< null before the first plan
 };
 
+/// A fixed set of snapshots recycled once no reader holds them, so that the simulation thread
+/// publishes at up to the physics rate without allocating: a recycled snapshot keeps the storage
+/// of its vectors and strings, which same-sized assignments reuse. Simulation thread only.
+class SnapshotPool {
+ public:
+  /// `size` snapshots, allocated now (readers holding more than size - 1 at once make it grow).
+  explicit SnapshotPool(std::size_t size = 8);
+
+  /// A snapshot that no reader holds (its previous contents still in place, to be overwritten
+  /// field by field); allocates a new one only when every snapshot of the pool is held.
+  std::shared_ptr<Snapshot> acquire();
+
+  /// Snapshots owned by the pool (grows only when readers hold them all).
+  std::size_t size() const { return pool_.size(); }
+
+ private:
+  std::vector<std::shared_ptr<Snapshot>> pool_;
+  std::size_t next_ = 0;  // round robin: the oldest snapshot is the likeliest to be free
+};
+
 /// Holds the latest published snapshot. One writer (the simulation thread), any number of
 /// readers; a reader only copies a shared_ptr under a short lock and never delays the writer
 /// by more than that.

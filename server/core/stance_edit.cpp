@@ -51,6 +51,50 @@ std::optional<Reply> check_stride(const Command& c, const scene::Stance& a, cons
   return std::nullopt;
 }
 
+// The same placement: one robot surface on one environment surface at one pose, within the
+// tolerances with which the controller's sequence matches contacts (control/stance
+// same_contact: 1 mm, 1 mrad), so that a hand-written stance matches a generated one.
+bool same_placement(const scene::Contact& a, const scene::Contact& b) {
+  return a.robot_surface == b.robot_surface && a.environment_surface == b.environment_surface &&
+         (a.pose.position - b.pose.position).norm() <= 1e-3 &&
+         a.pose.orientation.angularDistance(b.pose.orientation) <= 1e-3;
+}
+
+bool holds(const scene::Stance& s, const scene::Contact& k) {
+  return std::any_of(s.contacts.begin(), s.contacts.end(),
+                     [&](const scene::Contact& c) { return same_placement(c, k); });
+}
+
+// Contacts made or released between two consecutive stances (Section III-B: a transition is a
+// support when none, a move when exactly one).
+int changed_contacts(const scene::Stance& a, const scene::Stance& b) {
+  int n = 0;
+  for (const scene::Contact& k : a.contacts) n += holds(b, k) ? 0 : 1;
+  for (const scene::Contact& k : b.contacts) n += holds(a, k) ? 0 : 1;
+  return n;
+}
+
+// An edit may not leave a transition that makes or releases several contacts (the controller
+// could not sequence it, Section III-B), unless the old sequence already had such transitions
+// around the edit (test scenes of hold brains): then it may only not get worse.
+std::optional<Reply> check_transitions(const Command& c, const std::vector<scene::Stance>& before,
+                                       const std::vector<scene::Stance>& after, int first, int last,
+                                       const std::string& field) {
+  const int n = static_cast<int>(before.size()), m = static_cast<int>(after.size());
+  int was = 1;
+  for (int i = std::max(1, first); i <= std::min(n - 1, last + 2); ++i)
+    was = std::max(was, changed_contacts(before[i - 1], before[i]));
+  for (int i = std::max(1, first); i <= std::min(m - 1, last + 1); ++i) {
+    const int now = changed_contacts(after[i - 1], after[i]);
+    if (now <= was) continue;
+    return reject(c, ReplyCode::Infeasible, field,
+                  field + ": the transition from stance " + std::to_string(i - 1) + " to stance " +
+                      std::to_string(i) + " would change " + std::to_string(now) +
+                      " contacts (a transition makes or releases at most one)");
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 bool is_stance_edit(CommandKind k) {
@@ -138,9 +182,10 @@ EditResult edit_stances(const Command& c, const EditContext& ctx) {
     return r;
   }
 
-  // the edit itself, on a copy
+  // the edit itself, on a copy; [first, last] are the stances it changes
   std::vector<scene::Stance> next = cur;
   std::string field = "stance";
+  int first = index, last = index;
   switch (c.kind) {
     case CommandKind::InsertStance:
       next.insert(next.begin() + index, c.stance);
@@ -152,7 +197,7 @@ EditResult edit_stances(const Command& c, const EditContext& ctx) {
       next.erase(next.begin() + index);
       break;
     case CommandKind::MoveContact: {
-      scene::Stance& s = next[index];
+      const scene::Stance& s = cur[index];
       auto it = std::find_if(s.contacts.begin(), s.contacts.end(), [&](const scene::Contact& k) {
         return k.robot_surface == c.robot_surface;
       });
@@ -161,8 +206,28 @@ EditResult edit_stances(const Command& c, const EditContext& ctx) {
                              "robot_surface '" + c.robot_surface + "' is not a contact of " + what);
         return r;
       }
-      it->pose = c.pose;
-      if (!c.environment_surface.empty()) it->environment_surface = c.environment_surface;
+      // A contact that stays put is the same placement in a run of consecutive stances (from the
+      // stance that makes it to the last one holding it): moving it moves the whole run, so
+      // that every transition still makes or releases one contact.
+      const scene::Contact placed = *it;
+      while (first > 0 && holds(cur[first - 1], placed)) --first;
+      while (last + 1 < n && holds(cur[last + 1], placed)) ++last;
+      if (first < ctx.first_editable) {
+        r.rejection = reject(
+            c, ReplyCode::StanceLocked, name,
+            "'" + c.robot_surface + "' of " + what + " is the placement made at stance " +
+                std::to_string(first) + " and held until stance " + std::to_string(last) +
+                ", already executed or in progress (stances before " +
+                std::to_string(ctx.first_editable) + " are locked): it cannot move any more");
+        return r;
+      }
+      for (int i = first; i <= last; ++i) {
+        for (scene::Contact& k : next[i].contacts) {
+          if (!same_placement(k, placed)) continue;
+          k.pose = c.pose;
+          if (!c.environment_surface.empty()) k.environment_surface = c.environment_surface;
+        }
+      }
       field = "pose";
       break;
     }
@@ -174,26 +239,34 @@ EditResult edit_stances(const Command& c, const EditContext& ctx) {
       return r;
   }
 
-  // the changed stance must be usable, and so must the transitions around it
+  // the changed stances must be usable, and so must the transitions around them
+  if (c.kind == CommandKind::DeleteStance) last = index - 1;  // only the joint moves
   if (c.kind != CommandKind::DeleteStance && c.kind != CommandKind::SetTiming) {
-    if (auto bad = check_stance(c, next[index], ctx, "stance")) {
-      if (c.kind == CommandKind::MoveContact) {  // name the command's own fields
-        bad->field = bad->code == ReplyCode::UnknownSurface ? "environment_surface" : "pose";
-        bad->message = bad->field + ": " + bad->message;
+    for (int i = first; i <= last; ++i) {
+      if (auto bad = check_stance(c, next[i], ctx, "stance")) {
+        if (c.kind == CommandKind::MoveContact) {  // name the command's own fields
+          bad->field = bad->code == ReplyCode::UnknownSurface ? "environment_surface" : "pose";
+          bad->message = bad->field + ": " + bad->message;
+        }
+        r.rejection = bad;
+        return r;
       }
-      r.rejection = bad;
-      return r;
     }
   }
   const int m = static_cast<int>(next.size());
-  for (int i = std::max(1, index); i <= std::min(m - 1, index + 1); ++i) {
+  for (int i = std::max(1, first); i <= std::min(m - 1, last + 1); ++i) {
     if (auto bad = check_stride(c, next[i - 1], next[i], ctx, field)) {
       r.rejection = bad;
       return r;
     }
   }
+  if (auto bad = check_transitions(c, cur, next, first, last, field)) {
+    r.rejection = bad;
+    return r;
+  }
   r.stances = std::move(next);
   r.index = index;
+  r.first_changed = first;
   return r;
 }
 

@@ -33,6 +33,9 @@ struct EditResult {
   std::optional<Reply> rejection;
   std::vector<scene::Stance> stances;  ///< the edited sequence when accepted
   int index = -1;                      ///< the stance created, changed or removed
+  /// Lowest stance index at which the edited sequence differs from the current one (a moved
+  /// contact moves with the stances that hold it unchanged, from the one that makes it).
+  int first_changed = -1;
 };
 
 /// True for the command kinds handled here.
@@ -43,6 +46,9 @@ bool is_stance_edit(CommandKind k);
 int resolve_stance(const Command& c, const std::vector<scene::Stance>& stances);
 
 /// Checks `c` against `ctx` and computes the edited sequence (c.kind must be a stance edit).
+/// MoveContact moves the placement: every consecutive stance holding that contact unchanged,
+/// from the stance that makes it to the last that holds it (rejected when that run starts at
+/// a locked stance); any edit is rejected if it makes a transition change several contacts.
 EditResult edit_stances(const Command& c, const EditContext& ctx);
 
 /// Checks one stance (names, contact on its surface, span) as it would appear at `index`;

@@ -132,13 +132,14 @@ Reply WholebodyBrain::apply(const Command& c, std::uint64_t step, const PlantSta
     ctx.first_editable = std::max(s.stance_index, s.target_stance) + 1;
     EditResult r = edit_stances(c, ctx);
     if (r.rejection) return *r.rejection;
-    if (c.kind == CommandKind::InsertStance || c.kind == CommandKind::DeleteStance) {
-      return reject(c, ReplyCode::InvalidArgument, "kind",
-                    std::string(to_string(c.kind)) +
-                        ": the whole-body controller only replaces stances while running "
-                        "(use update_stance, move_contact or set_timing)");
-    }
-    const wholebody::CommandReply w = controller_.edit_stance(r.index, r.stances[r.index]);
+    // every stance from the first one the edit changes (a moved contact moves in all the
+    // stances that hold it) goes to the controller, which plans the result with its preview
+    const int first = r.first_changed >= 0 ? r.first_changed : r.index;
+    const std::vector<scene::Stance> tail(r.stances.begin() + std::min<std::ptrdiff_t>(
+                                                                  first, r.stances.size()),
+                                          r.stances.end());
+    fill_measured(measured);  // the state after the last step (update refills it anyway)
+    const wholebody::CommandReply w = controller_.replace_future_stances(first, tail, measured_);
     if (!w.accepted) {
       return reject(c, ReplyCode::Infeasible,
                     c.kind == CommandKind::MoveContact ? "pose" : "stance",

@@ -10,39 +10,53 @@
 namespace corniche::http {
 namespace {
 
-int env_int(const char* name, int fallback, int lo, int hi) {
-  const char* v = std::getenv(name);
-  if (!v || !*v) return fallback;
+int parse_int(const std::string& value, const std::string& source, int lo, int hi) {
   char* end = nullptr;
-  const long x = std::strtol(v, &end, 10);
-  if (*end != '\0' || x < lo || x > hi)
-    throw std::invalid_argument(std::string(name) + "=" + v + ": expected an integer in [" +
+  const long x = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || x < lo || x > hi)
+    throw std::invalid_argument(source + "=" + value + ": expected an integer in [" +
                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(x);
 }
 
 }  // namespace
 
+void RenderStreamOptions::set_backend(const std::string& value, const std::string& source) {
+  const auto backend = render::parse_backend(value);
+  if (!backend) throw std::invalid_argument(source + "=" + value + ": expected osmesa or egl");
+  render.backend = *backend;
+}
+
+void RenderStreamOptions::set_size(const std::string& value, const std::string& source) {
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(value.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 16 || h < 16 || w > 4096 ||
+      h > 4096)
+    throw std::invalid_argument(source + "=" + value + ": expected WxH within [16, 4096]");
+  render.width = w;
+  render.height = h;
+}
+
+void RenderStreamOptions::set_fps(const std::string& value, const std::string& source) {
+  render.fps = parse_int(value, source, 1, 120);
+}
+
+void RenderStreamOptions::set_jpeg_quality(const std::string& value, const std::string& source) {
+  render.jpeg_quality = parse_int(value, source, 1, 100);
+}
+
 RenderStreamOptions RenderStreamOptions::from_env() {
   RenderStreamOptions o;
-  if (const char* b = std::getenv("CORNICHE_RENDER_BACKEND"); b && *b) {
-    const auto backend = render::parse_backend(b);
-    if (!backend)
-      throw std::invalid_argument(std::string("CORNICHE_RENDER_BACKEND=") + b +
-                                  ": expected osmesa or egl");
-    o.render.backend = *backend;
-  }
-  if (const char* s = std::getenv("CORNICHE_RENDER_SIZE"); s && *s) {
-    int w = 0, h = 0;
-    char extra = 0;
-    if (std::sscanf(s, "%dx%d%c", &w, &h, &extra) != 2 || w < 16 || h < 16 || w > 4096 || h > 4096)
-      throw std::invalid_argument(std::string("CORNICHE_RENDER_SIZE=") + s +
-                                  ": expected WxH within [16, 4096]");
-    o.render.width = w;
-    o.render.height = h;
-  }
-  o.render.fps = env_int("CORNICHE_RENDER_FPS", 30, 1, 120);
-  o.render.jpeg_quality = env_int("CORNICHE_JPEG_QUALITY", 80, 1, 100);
+  const auto env = [](const char* name) -> std::string {
+    const char* v = std::getenv(name);
+    return v != nullptr ? v : "";
+  };
+  if (auto v = env("CORNICHE_RENDER_BACKEND"); !v.empty())
+    o.set_backend(v, "CORNICHE_RENDER_BACKEND");
+  if (auto v = env("CORNICHE_RENDER_SIZE"); !v.empty()) o.set_size(v, "CORNICHE_RENDER_SIZE");
+  if (auto v = env("CORNICHE_RENDER_FPS"); !v.empty()) o.set_fps(v, "CORNICHE_RENDER_FPS");
+  if (auto v = env("CORNICHE_JPEG_QUALITY"); !v.empty())
+    o.set_jpeg_quality(v, "CORNICHE_JPEG_QUALITY");
   return o;
 }
 
@@ -114,16 +128,29 @@ RenderStream::~RenderStream() {
 }
 
 std::unique_ptr<RenderStream> try_start_render_stream(const core::SnapshotBuffer& snapshots,
-                                                      ViewerService& viewer) {
+                                                      ViewerService& viewer,
+                                                      const RenderStreamOptions& options) {
   try {
-    auto stream =
-        std::make_unique<RenderStream>(RenderStreamOptions::from_env(), snapshots, viewer);
-    std::cerr << "corniche: rendering frames with " << stream->gl_info() << "\n";
+    auto stream = std::make_unique<RenderStream>(options, snapshots, viewer);
+    std::cerr << "corniche: rendering " << options.render.width << "x" << options.render.height
+              << " at " << options.render.fps << " fps with " << stream->gl_info() << "\n";
     return stream;
   } catch (const std::exception& e) {
     std::cerr << "corniche: no frames for the viewer: " << e.what() << "\n";
     return nullptr;
   }
+}
+
+std::unique_ptr<RenderStream> try_start_render_stream(const core::SnapshotBuffer& snapshots,
+                                                      ViewerService& viewer) {
+  RenderStreamOptions options;
+  try {
+    options = RenderStreamOptions::from_env();
+  } catch (const std::exception& e) {
+    std::cerr << "corniche: no frames for the viewer: " << e.what() << "\n";
+    return nullptr;
+  }
+  return try_start_render_stream(snapshots, viewer, options);
 }
 
 render::RenderStats RenderStream::stats() const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "server/core/snapshot.hpp"
 #include "server/http/viewer.hpp"
@@ -19,6 +20,14 @@ struct RenderStreamOptions {
   /// CORNICHE_RENDER_FPS and CORNICHE_JPEG_QUALITY over the defaults; throws
   /// std::invalid_argument naming the variable on a bad value.
   static RenderStreamOptions from_env();
+
+  // Setters from text (a flag or a variable), each validating its value: they throw
+  // std::invalid_argument "<source>=<value>: <what is expected>" (source names the flag or
+  // variable, e.g. "--render-size").
+  void set_backend(const std::string& value, const std::string& source);  ///< osmesa | egl
+  void set_size(const std::string& value, const std::string& source);     ///< WxH in [16, 4096]
+  void set_fps(const std::string& value, const std::string& source);      ///< 1..120 frames/s
+  void set_jpeg_quality(const std::string& value, const std::string& source);  ///< 1..100
 };
 
 /// Owns the render thread; frames are rendered only while a browser is connected.
@@ -42,8 +51,12 @@ class RenderStream {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Starts a stream with RenderStreamOptions::from_env(); on failure (bad variable, backend
-/// unavailable) prints the reason to stderr and returns null, so the viewer runs without frames.
+/// Starts a stream with `options`; on failure (backend unavailable) prints the reason to
+/// stderr and returns null, so the viewer runs without frames.
+std::unique_ptr<RenderStream> try_start_render_stream(const core::SnapshotBuffer& snapshots,
+                                                      ViewerService& viewer,
+                                                      const RenderStreamOptions& options);
+/// Same with RenderStreamOptions::from_env() (a bad variable is printed, and no frames).
 std::unique_ptr<RenderStream> try_start_render_stream(const core::SnapshotBuffer& snapshots,
                                                       ViewerService& viewer);
 

@@ -27,15 +27,23 @@ if(TARGET corniche-server)
             --scene flat --clock fast --controller wholebody)
   set_tests_properties(client_scenario_bad_commands_walking PROPERTIES
     LABELS "client;dds;scenario;closed_loop" TIMEOUT 300)
-  # DISABLED: the controller refuses the move (the left foot is held from the previous stance,
-  # so the edited last stance would change 3 contacts in one transition); needs a multi-stance edit.
+  # the left foot of the last stance moved mid-walk: it moves in every stance holding that
+  # placement (from the one that makes it), and the robot ends on the edited stance
   add_test(NAME client_scenario_walk_flat_moved_stance
     COMMAND ${_dir}/run_scenario.sh ${_bin} 73 ${_dir}/scenarios/walk_flat_moved_stance.yaml
             --scene flat --clock fast --controller wholebody)
+  # the end of the walk rewritten with delete + insert (the robot ends on the inserted stance),
+  # after an update the preview cannot plan is rejected with the preview's reason
+  add_test(NAME client_scenario_walk_flat_insert_delete
+    COMMAND ${_dir}/run_scenario.sh ${_bin} 88 ${_dir}/scenarios/walk_flat_insert_delete.yaml
+            --scene flat --clock fast --controller wholebody)
+  set_tests_properties(client_scenario_walk_flat_moved_stance
+    client_scenario_walk_flat_insert_delete PROPERTIES
+    LABELS "client;dds;scenario;closed_loop" TIMEOUT 600)
   # DISABLED: `carry` does not complete (the posture generator fails on its stance 5).
   add_test(NAME client_scenario_carry_pickup
     COMMAND ${_dir}/run_scenario.sh ${_bin} 75 ${_dir}/scenarios/carry_pickup.yaml
             --scene carry --clock fast --controller wholebody)
-  set_tests_properties(client_scenario_walk_flat_moved_stance client_scenario_carry_pickup
+  set_tests_properties(client_scenario_carry_pickup
     PROPERTIES LABELS "client;dds;scenario;closed_loop" TIMEOUT 1200 DISABLED TRUE)
 endif()

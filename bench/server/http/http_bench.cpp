@@ -5,6 +5,8 @@
 // - BM_RealtimeFactor/clients:N: a CPU-bound stand-in simulation publishing a snapshot every
 //   step as fast as it can, with N browsers (WebSocket clients acknowledging every frame)
 //   connected to the viewer + render stream; counter rtf = simulated time / wall time.
+// - BM_ServerRealtimeFactor/clients:N: the same with the real server loop (Bullet + whole-body
+//   controller walking `flat`) instead of the stand-in.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
@@ -13,6 +15,10 @@
 #include <fstream>
 #include <thread>
 
+#ifdef CORNICHE_WITH_WORLDS
+#include "server/core/loop.hpp"
+#include "server/core/world_factory.hpp"
+#endif
 #include "server/http/render_stream.hpp"
 #include "server/http/viewer.hpp"
 #include "tests/server/http/synthetic_sim.hpp"
@@ -133,6 +139,48 @@ BENCHMARK(BM_RealtimeFactor)
     ->Arg(4)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+
+#ifdef CORNICHE_WITH_WORLDS
+// The real server loop: corniche-server's world (Bullet plant + whole-body controller) walking
+// `flat` as fast as it can for kSimSeconds, with the viewer and the render stream (frames only
+// while a browser is connected) and N browsers acknowledging every frame. Manual time = the
+// run's wall time; counter rtf = simulated time / wall time (RunResult::realtime_factor).
+void BM_ServerRealtimeFactor(benchmark::State& state) {
+  constexpr double kSimSeconds = 4.0;
+  const int clients = static_cast<int>(state.range(0));
+  core::WorldSpec spec;
+  spec.assets_dir = CORNICHE_SOURCE_DIR "/assets";
+  core::LoopConfig cfg;
+  cfg.clock = core::ClockMode::Fast;
+  cfg.duration_s = kSimSeconds;
+  double rtf = 0.0, frames_per_s = 0.0;
+  for (auto _ : state) {
+    core::Loop loop(cfg, core::make_world_factory(spec),
+                    core::resolve_scene("flat", spec.assets_dir));
+    http::ViewerService viewer(viewer_options(), loop.snapshots(), loop.commands(), &loop.events(),
+                               nullptr);
+    http::RenderStream stream({}, loop.snapshots(), viewer);
+    std::vector<std::unique_ptr<Reader>> readers;
+    for (int i = 0; i < clients; ++i) readers.push_back(std::make_unique<Reader>(viewer.port()));
+    std::this_thread::sleep_for(300ms);  // connected and served before the run starts
+    const core::RunResult r = loop.run();
+    state.SetIterationTime(r.wall_s);
+    rtf = r.realtime_factor;
+    std::uint64_t frames = 0;
+    for (auto& reader : readers) frames += reader->frames();
+    frames_per_s = clients > 0 ? static_cast<double>(frames) / r.wall_s / clients : 0.0;
+  }
+  state.counters["rtf"] = rtf;
+  state.counters["frames_per_client_per_s"] = frames_per_s;
+}
+BENCHMARK(BM_ServerRealtimeFactor)
+    ->ArgName("clients")
+    ->Arg(0)
+    ->Arg(4)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+#endif
 
 }  // namespace
 

@@ -3,6 +3,12 @@ corniche_add_test(NAME server_core_test
   LIBS corniche_core
   LABELS server TIMEOUT 120)
 
+# its own binary: it interposes malloc (tests/support/allocation_counter)
+corniche_add_test(NAME server_core_snapshot_pool_test
+  SOURCES snapshot_pool_test.cpp
+  LIBS corniche_core corniche_test_allocation
+  LABELS server TIMEOUT 60)
+
 # corniche-server runs the flat walk with the whole-body controller to its end, as a user would:
 # exit status 0 and the report's acceptance figures (completion, no fall, CoM RMS against the
 # preview plan, friction-cone violations). Its own DDS domain on loopback.
@@ -14,5 +20,20 @@ if(TARGET corniche-server)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
   set_tests_properties(server_core_until_done_flat PROPERTIES
     LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()
+
+# The same on the paper's corniche (Fig. 3): left hand on the plank while the feet cross the
+# 0.15 m ridge, then off the other end.
+if(TARGET corniche-server)
+  add_test(NAME server_core_until_done_corniche
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=assets/scenes/corniche.yaml
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/corniche_report.json
+            -DDOMAIN=77 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  # DISABLED until the controller gets through the first hand placement (requests.md, 07:20)
+  set_tests_properties(server_core_until_done_corniche PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
