@@ -18,6 +18,7 @@ stances:
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
     label: left hand on the plank
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [0.95, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -39,6 +40,7 @@ stances:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.03, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -60,6 +62,7 @@ stances:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.29, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -81,6 +84,7 @@ stances:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.55, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -102,6 +106,7 @@ stances:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [1.81, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -123,6 +128,7 @@ stances:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.07, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -144,6 +150,7 @@ stances:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.33, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -165,6 +172,7 @@ stances:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.59, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
@@ -186,6 +194,7 @@ stances:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}
+    duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: left_hand, surface: plank, position: [2.85, 0.38, 0.9], quaternion: [1, 0, 0, 0]}

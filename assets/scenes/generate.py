@@ -9,6 +9,7 @@ in half-sitting, shoulders at z ~ 1.16 m and y = +-0.20, shoulder-to-palm ~ 0.52
 import math
 
 FOOT_HALF = 0.12  # half sole length, m
+HAND_MOVE_S = 2.5  # s, duration of a hand placement on the corniche's plank
 
 
 def quat_from_matrix(R):
@@ -100,10 +101,16 @@ def corniche():
     def hand(x):
         return contact("left_hand", "plank", [x, plank_y, plank_top], I)  # palm down, z up
 
+    def add_hand(contacts, label=None):
+        # placing the hand: a slow move (the eq. (17) timing is a foot's; the arm must turn the
+        # palm down and reach out without jerking the body standing on the narrow ridge)
+        s.add(contacts, label)
+        s.lines.append(f"    duration: {HAND_MOVE_S}")
+
     L, R = foot("left_foot", 0.72, 0.09), foot("right_foot", 0.72, -0.09)
     xl = 0.72
     H = hand(0.95)
-    s.add([L, R, H], "left hand on the plank")
+    add_hand([L, R, H], "left hand on the plank")
     # shuffle along the ridge, left foot leading, right foot 0.26 behind; the hand follows
     x_next = 0.98
     while True:
@@ -118,7 +125,7 @@ def corniche():
             break
         s.add([L, R])
         H = hand(xl + 0.05)
-        s.add([L, R, H])
+        add_hand([L, R, H])
         x_next = xl + 0.26
     # off the plank, feet side by side on the end floor
     s.add([L, R], "hand off the plank")

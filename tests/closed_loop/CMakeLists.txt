@@ -5,4 +5,6 @@ if(TARGET corniche_sim AND TARGET corniche_wholebody)
     LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
   corniche_add_test(NAME closed_loop_carry_test SOURCES carry_test.cpp
     LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
+  corniche_add_test(NAME closed_loop_corniche_test SOURCES corniche_test.cpp
+    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
 endif()
