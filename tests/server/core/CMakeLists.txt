@@ -3,6 +3,12 @@ corniche_add_test(NAME server_core_test
   LIBS corniche_core
   LABELS server TIMEOUT 120)
 
+# its own binary: it interposes malloc (tests/support/allocation_counter)
+corniche_add_test(NAME server_core_snapshot_pool_test
+  SOURCES snapshot_pool_test.cpp
+  LIBS corniche_core corniche_test_allocation
+  LABELS server TIMEOUT 60)
+
 # corniche-server runs the flat walk with the whole-body controller to its end, as a user would:
 # exit status 0 and the report's acceptance figures (completion, no fall, CoM RMS against the
 # preview plan, friction-cone violations). Its own DDS domain on loopback.
