@@ -16,6 +16,8 @@ model::SE3 pose_se3(const Eigen::Matrix<double, 7, 1>& p) {
   return model::SE3{q.normalized().toRotationMatrix(), p.head<3>()};
 }
 
+constexpr double kGraspFrictionMargin = 0.5;
+
 }  // namespace
 
 StanceMachine::StanceMachine(const model::RobotDescription& robot, const scene::Scene& scene,
@@ -202,6 +204,9 @@ void StanceMachine::fill(double t, const MeasuredState& m, const model::Data& d,
     a.unload_weight = unload;
     if (c.on_object && held_ >= 0) {
       a.on_object = true;
+      // The held object hangs on palm friction alone: plan with half of it, so that the
+      // simulated palms (pressure unevenly spread) do not slip at the cone's edge.
+      a.friction = kGraspFrictionMargin * c.friction;
       a.X_object_contact = X_object_contact_[static_cast<std::size_t>(surface)];
       a.normal_force_target = config_.machine.grasp_force;
       a.normal_force_weight = w.wrist_force;
