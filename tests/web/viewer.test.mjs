@@ -39,11 +39,10 @@ async function startServer() {
   }
   if (args['corniche-server']) {
     cmd = args['corniche-server'];
-    // The whole-body controller cannot set up `carry` yet (its posture generator fails on the
-    // grasp stance), so the server holds the initial posture: this test is about the viewer and
-    // the shared command path, which are the same whichever controller runs.
-    argv = ['--scene', 'carry', '--controller', 'hold', '--http', String(port), '--bind', '127.0.0.1',
-      '--domain', String(100 + (process.pid % 100))];
+    // The whole-body controller on `carry`, on the stepped clock: nothing moves until the page
+    // asks (the scene's sequence grasps the box 1.2 s in, so the pickup is pressed before).
+    argv = ['--scene', 'carry', '--controller', 'wholebody', '--clock', 'stepped',
+      '--http', String(port), '--bind', '127.0.0.1', '--domain', String(100 + (process.pid % 100))];
   } else {
     cmd = args.server;
     argv = ['--web-root', args['web-root'], '--port', String(port)];
@@ -54,8 +53,8 @@ async function startServer() {
   child.on('error', (e) => { log += `spawn failed: ${e.message}\n`; });
   child.stdout.on('data', (d) => { log += d; });
   child.stderr.on('data', (d) => { log += d; });
-  // Ready when the port accepts connections.
-  const deadline = Date.now() + 30000;
+  // Ready when the port accepts connections (the whole-body controller's setup takes a while).
+  const deadline = Date.now() + 90000;
   for (;;) {
     if (child.exitCode !== null) fail(`server exited (${child.exitCode}):\n${log}`);
     const ok = await fetch(`http://127.0.0.1:${port}/`).then((r) => r.ok).catch(() => false);
@@ -92,6 +91,35 @@ try {
   await waitFor(page, () => document.getElementById('connection').textContent === 'connected', null, 'connection');
   console.log('connected');
 
+  // The scene is "carry": press pick up and expect exactly one reply, accepted by the real
+  // server's whole-body controller (and by the synthetic one).
+  await waitFor(page, () => (window.corniche.stats.states > 0), null, 'a state');
+  const scene = await page.evaluate(() => document.getElementById('simstatus').textContent);
+  if (!scene.startsWith('carry')) fail(`not the carry scene: ${scene}`);
+  await waitFor(page, () => document.getElementById('object').value !== '', null, 'the object name');
+  await page.click('#pickup');
+  await waitFor(page, () => window.corniche.stats.lastReply !== null, null, 'a reply to pickup', 30000);
+  const reply = await page.evaluate(() => window.corniche.stats.lastReply);
+  console.log('pickup reply', JSON.stringify(reply));
+  const shown = await page.textContent('#reply');
+  if (!reply.accepted) fail(`pickup rejected: ${reply.code} ${reply.message}`);
+  if (!shown.includes('accepted')) fail(`reply not shown: ${shown}`);
+  let plotsBefore = null;
+  if (realServer) {
+    // Run 6 s of simulation with the step button: the robot grasps and lifts the box, which
+    // the page shows as held; the frames and plots below must have followed that motion.
+    plotsBefore = await page.evaluate(() => window.corniche.stats.plotUpdates || 0);
+    await page.evaluate(() => { window.corniche.stats.lastReply = null; });
+    await page.fill('#step-count', '6000');
+    await page.click('#step');
+    await waitFor(page, () => window.corniche.stats.lastReply !== null, null, 'a reply to step', 30000);
+    const stepped = await page.evaluate(() => window.corniche.stats.lastReply);
+    if (!stepped.accepted) fail(`step rejected: ${stepped.code} ${stepped.message}`);
+    await waitFor(page, () => document.getElementById('held').textContent.includes('holding'), null,
+      'the box held', 120000);
+    console.log('held:', await page.textContent('#held'));
+  }
+
   // A non-blank frame: at least two frames shown, and the image is not a single colour.
   await waitFor(page, () => window.corniche.stats.frames >= 2, null, 'two frames');
   // The <img> swaps to a new frame about 30 times a second; sample it between two swaps.
@@ -122,7 +150,7 @@ try {
   if (spread.w < 16 || spread.range < 40 || spread.colours < 8) fail(`blank frame: ${JSON.stringify(spread)}`);
 
   // The plots update: counters move and the CoM plot has drawn pixels.
-  const before = await page.evaluate(() => window.corniche.stats.plotUpdates || 0);
+  const before = plotsBefore ?? await page.evaluate(() => window.corniche.stats.plotUpdates || 0);
   await waitFor(page, (b) => (window.corniche.stats.plotUpdates || 0) > b + 10, before, 'plot updates');
   const after = await page.evaluate(() => window.corniche.stats.plotUpdates || 0);
   const inked = await page.evaluate(() => {
@@ -135,24 +163,6 @@ try {
   if (inked < 20) fail(`CoM plot shows no measured curve (${inked} red pixels)`);
   console.log(`plots: ${before} -> ${after} updates, ${inked} measured-curve pixels`);
 
-  // The scene is "carry": press pick up and expect exactly one reply.
-  await waitFor(page, () => (window.corniche.stats.states > 0), null, 'a state');
-  const scene = await page.evaluate(() => document.getElementById('simstatus').textContent);
-  if (!scene.startsWith('carry')) fail(`not the carry scene: ${scene}`);
-  await waitFor(page, () => document.getElementById('object').value !== '', null, 'the object name');
-  await page.click('#pickup');
-  await waitFor(page, () => window.corniche.stats.lastReply !== null, null, 'a reply to pickup', 30000);
-  const reply = await page.evaluate(() => window.corniche.stats.lastReply);
-  console.log('pickup reply', JSON.stringify(reply));
-  const shown = await page.textContent('#reply');
-  if (realServer) {
-    // The hold controller refuses pickups: the refusal and its reason must reach the page.
-    if (reply.accepted || reply.code !== 'wrong_state') fail(`unexpected pickup reply: ${JSON.stringify(reply)}`);
-    if (!shown.includes(reply.message)) fail(`rejection reason not shown: ${shown}`);
-  } else {
-    if (!reply.accepted) fail(`pickup rejected: ${reply.code} ${reply.message}`);
-    if (!shown.includes('accepted')) fail(`reply not shown: ${shown}`);
-  }
   // Pause goes through the same command path and is accepted by every server.
   await page.evaluate(() => { window.corniche.stats.lastReply = null; });
   await page.click('#pause');
