@@ -150,6 +150,12 @@ struct World::Impl {
     info.m_erp2 = opt.contact_erp;
     info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_WARMSTARTING;
     info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+    if (opt.warm_start > 0.0) {
+      // Bullet's articulated warm start: normal and limit rows start from warm_start times
+      // last step's impulse (the normal ones rescaled by the change of their right-hand side)
+      info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+      info.m_articulatedWarmstartingFactor = opt.warm_start;
+    }
     // stop iterating once the impulses have converged (warm-started contacts at rest take a
     // few iterations; contact changes use up to solver_iterations)
     info.m_leastSquaresResidualThreshold = opt.solver_residual;

@@ -37,6 +37,9 @@ struct WorldOptions {
   bool limit_rows = true;
   double contact_threshold = 1.0;  ///< N: a surface is "in contact" above this normal force
   double contact_erp = 0.2;        ///< contact penetration correction per step (Bullet erp2)
+  /// Normal and limit rows start from this fraction of last step's impulse (Bullet's
+  /// articulated warm starting; 0 = from zero). The solve still runs to solver_residual.
+  double warm_start = 0.0;
   /// Contact rows of a robot link with several points share one six-column M^-1 J^T basis
   /// (contact_solver.hpp: same rows as Bullet's, fewer articulated-body solves); false = the
   /// stock btMultiBodyConstraintSolver (kept as the reference in tests and benchmarks).

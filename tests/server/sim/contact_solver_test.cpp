@@ -91,6 +91,7 @@ TEST(SimContactSolver, LimitRowsHoldAJointAsBulletsLimitConstraints) {
   // its lower one
   WorldOptions rows, stock;
   stock.limit_rows = false;
+  rows.warm_start = stock.warm_start = 0.0;  // Bullet's per-joint constraints lose theirs
   World a(testing::mistral(), testing::flat_floor(), rows);
   World b(testing::mistral(), testing::flat_floor(), stock);
   const model::Model& m = testing::mistral().model;
@@ -112,6 +113,19 @@ TEST(SimContactSolver, LimitRowsHoldAJointAsBulletsLimitConstraints) {
   EXPECT_LT(worst, 0.02);
   EXPECT_NEAR(a.q()[7 + elbow], m.q_lower[elbow], 0.02);
   EXPECT_GT(a.last_step_stats().constraint_rows, 0);
+}
+
+TEST(SimContactSolver, WarmStartConvergesToTheColdStartSolution) {
+  // the solve runs to the same residual from last step's impulses or from zero
+  // (seen: 6.6e-6 rad, and 1.3 N at a landing: four coplanar points share a sole's load in
+  // many ways that give the same motion, and the iterations stop in different ones)
+  WorldOptions warm, cold;
+  warm.warm_start = 1.0;
+  World a(testing::mistral(), testing::flat_floor(), warm);
+  World b(testing::mistral(), testing::flat_floor(), cold);
+  const Gap g = compare(a, b, 1200, true);
+  EXPECT_LT(g.q, 1e-4);     // rad or m, over three lift-offs and landings
+  EXPECT_LT(g.force, 5.0);  // N, of ~290 N per sole
 }
 
 TEST(SimContactSolver, SkippingFarPlanePairsChangesNoBit) {
