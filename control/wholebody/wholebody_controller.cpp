@@ -42,7 +42,9 @@ WholeBodyController::WholeBodyController(const model::Model& model,
       config_(config),
       data_(model),
       qp_(sizes_for(model, robot)),
-      J6_(model::Matrix6Xd::Zero(6, model.nv)) {}
+      J6_(model::Matrix6Xd::Zero(6, model.nv)),
+      damping_lo_(Eigen::VectorXd::Constant(model.nj, -1.0)),
+      damping_hi_(Eigen::VectorXd::Constant(model.nj, -1.0)) {}
 
 void WholeBodyController::fill_dynamics() {
   WholeBodyInput& in = qp_.input();
@@ -190,6 +192,31 @@ void WholeBodyController::fill_tasks(const Eigen::Ref<const Eigen::VectorXd>& q,
   in.object_acc_weight = ref.has_object ? w.object_com_penalty : 0.0;
 }
 
+double WholeBodyController::damper_bound(double distance, double speed, double dt,
+                                         double& xi) const {
+  // `speed` is the velocity towards the limit, `distance` the distance to it (< interval).
+  // The gain ξ is chosen when the joint enters the interval, raised so that its current speed
+  // is exactly the bound if it enters faster than the nominal damper allows (as Tasks/mc_rtc's
+  // DamperJointLimitsConstr does). The bound then shrinks with the distance, which brakes the
+  // joint by about ξ·speed/(interval − safety) per second, instead of asking for
+  // (bound − speed)/dt in one cycle (hundreds of rad/s², beyond the torque limits: this made the
+  // QP infeasible in flat_long). If the joint is later found faster than its bound by more than
+  // that braking allows in a cycle (a disturbance, a measured state), ξ is raised again.
+  const DamperSettings& d = config_.dampers;
+  const double span = d.joint_interval - d.joint_safety;
+  const double room = distance - d.joint_safety;
+  // Inside the safety margin: no speed towards the limit, but a joint still moving towards it
+  // is only asked not to accelerate (never jerked back in one cycle).
+  if (room <= 0.0) return std::max(0.0, speed);
+  if (xi < 0.0) xi = d.joint_damping;
+  double bound = xi * room / span;
+  if (speed > bound && (speed - bound) / dt > 2.0 * xi * speed / span) {
+    xi = speed * span / room;
+    bound = speed;
+  }
+  return bound;
+}
+
 void WholeBodyController::fill_limits(const Eigen::Ref<const Eigen::VectorXd>& q,
                                       const Eigen::Ref<const Eigen::VectorXd>& v, double dt) {
   WholeBodyInput& in = qp_.input();
@@ -198,21 +225,22 @@ void WholeBodyController::fill_limits(const Eigen::Ref<const Eigen::VectorXd>& q
   in.qdd_hi.head<6>().setConstant(kInf);
   for (int j = 0; j < model_.nj; ++j) {
     const double qj = q(7 + j), vj = v(6 + j);
-    double vmin = -d.velocity_limit_scale * model_.v_max(j);
-    double vmax = d.velocity_limit_scale * model_.v_max(j);
+    const double vlim = d.velocity_limit_scale * model_.v_max(j);
+    // Velocity limits; a joint already faster keeps its speed as the bound (it may only slow).
+    double vmin = std::min(-vlim, vj), vmax = std::max(vlim, vj);
     // Velocity dampers (Kanoun et al.): within `joint_interval` of a limit, the speed towards it
-    // is bounded by ξ (distance − safety) / (interval − safety); inside the safety margin the
-    // joint may only stop or move away (never a jump of acceleration pushing it out).
-    const double span = d.joint_interval - d.joint_safety;
+    // is bounded by ξ (distance − safety) / (interval − safety); see damper_bound().
     const double dl = qj - model_.q_lower(j), du = model_.q_upper(j) - qj;
     if (std::isfinite(dl) && dl < d.joint_interval)
-      vmin = std::max(vmin, -d.joint_damping * std::max(dl - d.joint_safety, 0.0) / span);
+      vmin = std::max(vmin, -damper_bound(dl, -vj, dt, damping_lo_(j)));
+    else
+      damping_lo_(j) = -1.0;
     if (std::isfinite(du) && du < d.joint_interval)
-      vmax = std::min(vmax, d.joint_damping * std::max(du - d.joint_safety, 0.0) / span);
-    double lo = (vmin - vj) / dt, hi = (vmax - vj) / dt;
-    if (lo > hi) lo = hi = 0.5 * (lo + hi);
-    in.qdd_lo(6 + j) = lo;
-    in.qdd_hi(6 + j) = hi;
+      vmax = std::min(vmax, damper_bound(du, vj, dt, damping_hi_(j)));
+    else
+      damping_hi_(j) = -1.0;
+    in.qdd_lo(6 + j) = (vmin - vj) / dt;
+    in.qdd_hi(6 + j) = (vmax - vj) / dt;
     in.tau_max(j) = std::isfinite(model_.tau_max(j)) ? model_.tau_max(j) : kInf;
   }
 }

@@ -108,6 +108,9 @@ class WholeBodyController {
                   const Eigen::Ref<const Eigen::VectorXd>& v, const WholeBodyReference& ref);
   void fill_limits(const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& v, double dt);
+  // Largest speed (≥ 0) towards a joint limit `distance` away (rad, within the damper
+  // interval) for a joint moving at `speed` towards it; `xi` is that side's adapted gain.
+  double damper_bound(double distance, double speed, double dt, double& xi) const;
 
   const model::Model& model_;
   const model::RobotDescription& robot_;
@@ -115,6 +118,10 @@ class WholeBodyController {
   model::Data data_;
   WholeBodyQp qp_;
   model::Matrix6Xd J6_;  // (6 x nv) scratch
+  // (nj) damper gains ξ of each joint's lower and upper limit, set when the joint enters the
+  // damper interval (raised if it enters faster than the nominal damper allows; see
+  // fill_limits), −1 while it is outside.
+  Eigen::VectorXd damping_lo_, damping_hi_;
 };
 
 }  // namespace corniche::wholebody

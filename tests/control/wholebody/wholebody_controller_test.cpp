@@ -111,3 +111,56 @@ TEST_F(Mistral, ForwardDynamicsOfQpForcesReproducesAcceleration) {
   EXPECT_GE(wbc.qp().x().segment(L.lambda(), L.n_lambda).minCoeff(), -1e-9);
   EXPECT_TRUE((wbc.tau().cwiseAbs().array() <= m.tau_max.array() + 1e-9).all());
 }
+
+// Regression for the flat_long failure at 3.65 s ("bound 80 (lower side) cannot be satisfied"):
+// a joint inside its damper interval (or its safety margin) moving towards its limit faster
+// than the damper allows used to get q̈ ≥ (v_damper − v)/dt, hundreds of rad/s² in one cycle,
+// which the torque limits cannot give. Now the damper gain adapts at entry (mc_rtc's way), the
+// QP solves every cycle, and the worst case the bounds allow (q̈ at its lower bound every
+// cycle, integrated as the controller does) brakes the joint before its safety margin with
+// the analytic deceleration ξ·v/(interval − safety) at most.
+TEST_F(Mistral, JointDampersStayFeasibleAndBrakeBeforeTheLimit) {
+  const cm::Model& m = robot->model;
+  const double dt = 1e-3;
+  const cw::ControllerConfig config;
+  const auto& ds = config.dampers;
+  for (const double start : {0.06, 0.015, 0.005}) {  // in the interval, near, inside safety
+    cw::WholeBodyController wbc(m, *robot, config);
+    Eigen::VectorXd q = robot->q_half_sitting;
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+    const auto ref = standing_reference(q);
+    const int j = 3;  // a knee: large inertia below it
+    q(7 + j) = m.q_lower(j) + start;
+    v(6 + j) = -2.0;  // towards the lower limit, faster than ξ·room/span allows
+    double min_dist = 1e9, max_decel = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const auto r = wbc.step(q, v, ref, dt);
+      ASSERT_EQ(r.status, corniche::qp::Status::Optimal)
+          << "start " << start << " cycle " << k << ": " << r.message;
+      const double lo = wbc.qp().input().qdd_lo(6 + j), hi = wbc.qp().input().qdd_hi(6 + j);
+      ASSERT_GE(hi, 0.0);  // moving away from the limit is always allowed
+      // The QP's own q̈ is inside its bounds.
+      EXPECT_GE(wbc.qdd()(6 + j), lo - 1e-6);
+      max_decel = std::max(max_decel, lo);
+      v(6 + j) += dt * lo;  // worst case towards the limit
+      q(7 + j) += dt * v(6 + j);
+      min_dist = std::min(min_dist, q(7 + j) - m.q_lower(j));
+    }
+    if (start > ds.joint_safety) {
+      // Braked before the safety margin; the deceleration is the analytic v²/room at entry.
+      const double room = start - ds.joint_safety;
+      EXPECT_GT(min_dist, ds.joint_safety * 0.5) << "start " << start;
+      // Continuous damper: v = ξ·room/span brakes by ξ·v/span, with ξ raised at entry so that
+      // the entry speed (or the nominal bound, if larger, reached in the first cycle) fits.
+      const double span = ds.joint_interval - ds.joint_safety;
+      const double vb = std::max(2.0, ds.joint_damping * room / span);
+      const double xi = std::max(ds.joint_damping, vb * span / room);
+      EXPECT_LT(max_decel, 1.05 * xi * vb / span) << "start " << start;
+    } else {
+      // Inside the safety margin: never pushed back in one cycle (q̈ ≥ 0 is all it may ask).
+      EXPECT_LE(max_decel, 1e-9);
+      continue;
+    }
+    EXPECT_NEAR(v(6 + j), 0.0, 0.05) << "start " << start;
+  }
+}
