@@ -50,6 +50,11 @@ struct PreviewController::Workspace {
     slot_ids.assign(K * S, -1);
     previous_ids.assign(K * S, -2);
     written_ids.assign(K * S, -1);
+    col_of.assign(K * S, 0);
+    solved_cols.assign(K * S, 0);
+    written_cols.assign(K * S, 0);
+    for (int i = 0; i < K * S; ++i) col_of[i] = solved_cols[i] = 6 * i;
+    g_uniform = Eigen::VectorXd::Zero(6 * K * S);
     solved_ids.assign(K * S, -2);
     solved_times.assign(K + 1, 0.0);
     old_rows.assign(K * S * (4 + E), qp::RowState::Inactive);
@@ -80,6 +85,11 @@ struct PreviewController::Workspace {
   std::vector<int> slot_ids;         // K*S: contact of each slot, −1 if unused
   std::vector<int> previous_ids;     // K*S: of the previous replan (constraint rows reuse)
   std::vector<int> written_ids;      // K*S: contact whose rows are in problem.A, −1 if none
+  // First QP column of each slot's wrench. Structured path: packed, the active slots of every
+  // sample first (in time order), then the padded ones, so that the Riccati factor's active
+  // part is a prefix and padding costs nothing (qp::CondensedFactor::active). Dense path: 6 i.
+  std::vector<int> col_of, solved_cols, written_cols;  // K*S: now, at the last solve, in A
+  Eigen::VectorXd g_uniform;                           // K*nu: gradient in slot order
   // The last successful solve's slots and grid, to carry its working set over by time.
   std::vector<int> solved_ids;       // K*S
   std::vector<double> solved_times;  // K+1
@@ -118,6 +128,9 @@ const Settings& PreviewController::settings() const {
 }
 void PreviewController::reset_warm_start() {
   w_->solver.reset_working_set();
+}
+int PreviewController::wrench_column(int sample, int slot) const {
+  return w_->col_of[sample * w_->S + slot];
 }
 const qp::Problem& PreviewController::last_problem() const {
   Workspace& w = *w_;
@@ -161,8 +174,8 @@ void PreviewController::Workspace::shift_working_set() {
         solver.set_ineq_state(slot * rows + r,
                               from >= 0 ? old_rows[from * rows + r] : qp::RowState::Inactive);
       for (int c = 0; c < 6; ++c)
-        solver.set_bound_state(slot * 6 + c,
-                               from >= 0 ? old_bounds[from * 6 + c] : qp::RowState::Inactive);
+        solver.set_bound_state(col_of[slot] + c, from >= 0 ? old_bounds[solved_cols[from] + c]
+                                                           : qp::RowState::Inactive);
     }
   }
 }
@@ -356,6 +369,13 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
     }
   }
   w.r3[K] = r3, w.v3[K] = v3;
+  if (st.structured_qp) {
+    int col = 0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int k = 0; k < K; ++k)
+        for (int s = 0; s < S; ++s)
+          if ((s < w.counts[k]) == (pass == 0)) w.col_of[k * S + s] = col, col += 6;
+  }
 
   // --- Stage 3: flywheel model per sample, free response and reference.
   const Weights& wt = st.weights;
@@ -386,15 +406,16 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   // --- Stage 4: condensed cost (eqs. 8, 15).
   qp::Problem& qp = w.problem;
   if (st.structured_qp) {
-    condense_gradient(w.A, w.B, w.free, w.ref, Wx, qp.g);
+    condense_gradient(w.A, w.B, w.free, w.ref, Wx, w.g_uniform);
     for (int k = 0; k < K; ++k) {
       w.factor.A[k] = w.A[k];
       w.factor.B[k] = w.B[k];
       w.factor.W[k] = Wx.asDiagonal();
       w.factor.R[k] = wu.asDiagonal();
+      w.factor.active[k] = 6 * w.counts[k];
     }
   } else {
-    condense(w.A, w.B, w.free, w.ref, Wx, wu, w.condensed, qp.H, qp.g);
+    condense(w.A, w.B, w.free, w.ref, Wx, wu, w.condensed, qp.H, w.g_uniform);
   }
   if (wt.yaw_rate > 0.0) {
     // (L̇3)² ≈ (c u + d)² with r from the reference at the sample midpoint (linear in u).
@@ -418,9 +439,10 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
         w.factor.R[k].noalias() += wk * w.yaw_row * w.yaw_row.transpose();
       else
         qp.H.block(k * nu, k * nu, nu, nu).noalias() += wk * w.yaw_row * w.yaw_row.transpose();
-      qp.g.segment(k * nu, nu) += wk * d * w.yaw_row;
+      w.g_uniform.segment(k * nu, nu) += wk * d * w.yaw_row;
     }
   }
+  for (int i = 0; i < K * S; ++i) qp.g.segment<6>(w.col_of[i]) = w.g_uniform.segment<6>(6 * i);
   if (st.structured_qp) {
     const int stage = w.factor.compute(w.solver.factor_storage(K * nu));
     if (stage >= 0)
@@ -439,8 +461,9 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
       for (int s = 0; s < S; ++s) {
         const int slot = k * S + s;
         if (w.written_ids[slot] < 0) continue;
-        qp.A.block(slot * rows_per_slot, slot * 6, rows_per_slot, 6).setZero();
-        qp.A_eq.block<1, 3>(k, slot * 6).setZero();
+        const int col = w.written_cols[slot];
+        qp.A.block(slot * rows_per_slot, col, rows_per_slot, 6).setZero();
+        qp.A_eq.block<1, 3>(k, col).setZero();
         w.written_ids[slot] = -1;
       }
     qp.l.setConstant(-kInf);
@@ -449,9 +472,10 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
     for (int k = 0; k < K; ++k) {
       for (int s = 0; s < w.counts[k]; ++s) {
         const ContactModel& c = sch.contacts[w.slot_ids[k * S + s]];
-        const int col = (k * S + s) * 6, row = (k * S + s) * rows_per_slot;
+        const int col = w.col_of[k * S + s], row = (k * S + s) * rows_per_slot;
         write_contact_rows(c, col, row, qp.A, qp.l, qp.u, qp.lb);
         w.written_ids[k * S + s] = w.slot_ids[k * S + s];
+        w.written_cols[k * S + s] = col;
         // (3) Σ_i w3 · (R_i f̃_i) = F3_k
         qp.A_eq.block<1, 3>(k, col) = (R * c.rotation).row(2);
       }
@@ -482,7 +506,8 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
     w.solver.reset_working_set();
     return out;
   }
-  w.U = w.solver.x();
+  for (int i = 0; i < K * S; ++i) w.U.segment<6>(6 * i) = w.solver.x().segment<6>(w.col_of[i]);
+  w.solved_cols = w.col_of;
   w.solved_ids = w.slot_ids;
   w.solved_times = w.times;
   w.has_solution = true;

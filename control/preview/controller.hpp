@@ -56,8 +56,12 @@ class PreviewController {
   /// Forgets the QP working set (the next replan starts cold).
   void reset_warm_start();
 
-  /// The QP of the last replan (for tests and the IPOPT comparison of the benchmark).
+  /// The QP of the last replan (for tests and the IPOPT comparison of the benchmark; on the
+  /// structured path its H is formed from the factor on the first call, which allocates).
   const qp::Problem& last_problem() const;
+  /// First QP column of the local wrench (6) of contact slot `slot` at sample `sample` in
+  /// last_problem() (the structured path packs the active slots first).
+  int wrench_column(int sample, int slot) const;
 
  private:
   struct Workspace;

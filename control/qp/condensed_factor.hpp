@@ -30,6 +30,11 @@ class CondensedFactor {
   std::vector<Eigen::MatrixXd> B;  ///< (K) nx x nu
   std::vector<Eigen::MatrixXd> W;  ///< (K) nx x nx symmetric PSD: weight on x_{k+1}
   std::vector<Eigen::MatrixXd> R;  ///< (K) nu x nu symmetric positive definite: weight on u_k
+  /// (K) controls in use at stage k (default nu): the first active[k] columns of B_k. F is
+  /// then laid out packed: stage k's active controls at columns Σ_{j<k} active[j], then every
+  /// inactive control (stage by stage) decoupled, with F = √R_k(j, j) (its R must not couple
+  /// it to the active ones). Padded contact slots cost nothing in the solver that way.
+  std::vector<int> active;
 
   /// Writes the upper triangle of F (K nu x K nu, H = F Fᵀ; the strict lower part is not
   /// written). Returns -1 on success, else the stage k whose R̃_k is not positive definite.
@@ -41,6 +46,7 @@ class CondensedFactor {
   Eigen::MatrixXd P_, PA_, PB_, S_, Rt_, Lam_;  // nx/nu-sized scratch
   Eigen::MatrixXd T_, T_next_;                  // nx x K nu: T_ik for the current row block i
   std::vector<Eigen::MatrixXd> Zt_;             // (K) nx x nu: Z_kᵀ
+  std::vector<int> off_;  // (K+1) first column of each stage's active controls
 };
 
 }  // namespace corniche::qp

@@ -1,6 +1,8 @@
 // Preview replan time (build + solve) in receding horizon on the paper's kinds of scenes:
 // walking (20 samples over 3 s, 2 feet), the corniche (2 feet + a hand), carrying (mass change
-// inside the window) and 40 samples with 4 contacts. Each iteration replans 0.1 s later from
+// inside the window), 40 samples with 4 contacts, and walking with the default 4 contact slots
+// (case 4: how the closed loop sizes the controller, 2 slots padded). structured:0 is the
+// reference path (H formed, dense Cholesky). Each iteration replans 0.1 s later from
 // the previous plan's state, warm-started; counters give the median and p99 per replan.
 #include <benchmark/benchmark.h>
 
@@ -32,6 +34,9 @@ Case make_case(int which) {
     case 2:
       st = walking_stances(8);
       c.settings.max_contacts = 2;
+      break;
+    case 4:  // walking with the default 4 slots, as the closed loop's controller is sized
+      st = walking_stances(8);
       break;
     case 1:
       st = corniche_stances(4);
@@ -97,7 +102,7 @@ void BM_Replan(benchmark::State& state) {
 
 BENCHMARK(BM_Replan)
     ->ArgNames({"case", "structured"})
-    ->ArgsProduct({{0, 1, 2, 3}, {1, 0}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 0}})
     ->Unit(benchmark::kMillisecond);
 
 #ifdef CORNICHE_BENCH_IPOPT

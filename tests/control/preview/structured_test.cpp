@@ -5,6 +5,7 @@
 // contacts, and with the optional yaw weight (non-diagonal control weight).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/preview/controller.hpp"
@@ -53,9 +54,23 @@ TEST(PreviewStructured, SameHessianOptimumAndPlanAsTheDensePath) {
       const qp::Problem& qd = dense.last_problem();       // H formed by condense
       const double hmax = qd.H.cwiseAbs().maxCoeff();
       const Eigen::MatrixXd Hd = qd.H.selfadjointView<Eigen::Lower>();
-      EXPECT_LE((qs.H - Hd).cwiseAbs().maxCoeff(), 1e-10 * hmax) << c.name << " t " << t;
-      EXPECT_LE((qs.g - qd.g).lpNorm<Eigen::Infinity>(),
-                1e-12 * (1.0 + qd.g.lpNorm<Eigen::Infinity>()));
+      // the structured path packs the active slots first: compare slot block by slot block
+      const int K = set.samples, S = set.max_contacts;
+      double h_err = 0.0, g_err = 0.0;
+      for (int i = 0; i < K * S; ++i) {
+        const int ci = structured.wrench_column(i / S, i % S);
+        ASSERT_EQ(dense.wrench_column(i / S, i % S), 6 * i);
+        g_err =
+            std::max(g_err, (qs.g.segment<6>(ci) - qd.g.segment<6>(6 * i)).cwiseAbs().maxCoeff());
+        for (int j = 0; j < K * S; ++j) {
+          const int cj = structured.wrench_column(j / S, j % S);
+          h_err = std::max(
+              h_err,
+              (qs.H.block<6, 6>(ci, cj) - Hd.block<6, 6>(6 * i, 6 * j)).cwiseAbs().maxCoeff());
+        }
+      }
+      EXPECT_LE(h_err, 1e-10 * hmax) << c.name << " t " << t;
+      EXPECT_LE(g_err, 1e-12 * (1.0 + qd.g.lpNorm<Eigen::Infinity>()));
       const double scale = 1.0 + std::abs(pd.cost);
       EXPECT_NEAR(ps.cost, pd.cost, 1e-8 * scale) << c.name << " t " << t;
       // the planned wrenches and CoM agree (the problem is ill-conditioned: compare at the

@@ -64,6 +64,48 @@ TEST(CondensedFactor, EqualsTheFormedHessian) {
   }
 }
 
+TEST(CondensedFactor, PackedLayoutOfPartlyActiveStages) {
+  std::mt19937 rng(17);
+  const int K = 7, nx = 6, nu = 12;
+  Mpc mpc(K, nx, nu, rng);
+  const int active[K] = {12, 6, 6, 12, 0, 12, 6};
+  // inactive controls: no effect on the state, weight decoupled from the active ones
+  for (int k = 0; k < K; ++k) {
+    mpc.cf.active[k] = active[k];
+    mpc.cf.B[k].rightCols(nu - active[k]).setZero();
+    const Eigen::VectorXd d = mpc.cf.R[k].diagonal();
+    mpc.cf.R[k].rightCols(nu - active[k]).setZero();
+    mpc.cf.R[k].bottomRows(nu - active[k]).setZero();
+    for (int j = active[k]; j < nu; ++j) mpc.cf.R[k](j, j) = d[j];
+  }
+  // H in the uniform layout from Ψ, then permuted to the packed layout
+  Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(K * nx, K * nu);
+  for (int k = 0; k < K; ++k)
+    for (int i = 0; i <= k; ++i) {
+      Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(nx, nx);
+      for (int j = i + 1; j <= k; ++j) Phi = mpc.cf.A[j] * Phi;
+      Psi.block(k * nx, i * nu, nx, nu) = Phi * mpc.cf.B[i];
+    }
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(K * nu, K * nu);
+  for (int k = 0; k < K; ++k) {
+    H += Psi.middleRows(k * nx, nx).transpose() * mpc.cf.W[k] * Psi.middleRows(k * nx, nx);
+    H.block(k * nu, k * nu, nu, nu) += mpc.cf.R[k];
+  }
+  std::vector<int> packed(K * nu);
+  int col = 0;
+  for (int k = 0; k < K; ++k)
+    for (int j = 0; j < active[k]; ++j) packed[k * nu + j] = col++;
+  for (int k = 0; k < K; ++k)
+    for (int j = active[k]; j < nu; ++j) packed[k * nu + j] = col++;
+  Eigen::MatrixXd Hp(K * nu, K * nu);
+  for (int r = 0; r < K * nu; ++r)
+    for (int c = 0; c < K * nu; ++c) Hp(packed[r], packed[c]) = H(r, c);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Constant(K * nu, K * nu, 7.0);  // stale storage
+  ASSERT_EQ(mpc.cf.compute(F), -1);
+  const Eigen::MatrixXd Fu = F.triangularView<Eigen::Upper>();
+  EXPECT_LE((Fu * Fu.transpose() - Hp).cwiseAbs().maxCoeff(), 1e-11 * Hp.cwiseAbs().maxCoeff());
+}
+
 TEST(CondensedFactor, ReportsAStageThatIsNotPositiveDefinite) {
   std::mt19937 rng(12);
   Mpc mpc(4, 6, 6, rng);
