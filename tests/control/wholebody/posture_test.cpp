@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "control/model/center_of_mass.hpp"
 #include "control/model/kinematics.hpp"
@@ -239,8 +240,8 @@ TEST(Posture, PelvisFacesTheFeetHeading) {
 // The corniche scene's stances, chained as the controller does (each posture starts from the
 // previous one): both feet + left hand on the plank, one foot on the ridge + hand, feet in line on
 // the ridge + hand. Each is placed, within limits and statically stable.
-TEST(Posture, CornicheHandStancesAreStaticallyStable) {
-  const auto& robot = mistral();
+namespace {
+void expect_corniche_postures(const cm::RobotDescription& robot) {
   const auto scene =
       corniche::scene::load_scene(CORNICHE_SOURCE_DIR "/assets/scenes/corniche.yaml");
   std::vector<cst::RobotSurface> surfaces;
@@ -273,7 +274,7 @@ TEST(Posture, CornicheHandStancesAreStaticallyStable) {
       ridge_feet += c.environment_surface == "ridge" ? 1 : 0;
     }
     const auto r = cw::generate_posture(robot, pc, {}, q, robot.q_half_sitting);
-    expect_valid(robot, pc, r, "corniche stance " + std::to_string(i));
+    expect_valid(robot, pc, r, robot.name + " corniche stance " + std::to_string(i));
     if (!r.ok) return;
     q = r.q;
     with_hand += hand ? 1 : 0;
@@ -281,6 +282,19 @@ TEST(Posture, CornicheHandStancesAreStaticallyStable) {
   }
   EXPECT_GE(with_hand, 8);
   EXPECT_GE(hand_and_one_foot_on_ridge, 1);
+}
+}  // namespace
+
+TEST(Posture, CornicheHandStancesAreStaticallyStable) {
+  expect_corniche_postures(mistral());
+}
+
+// The same stances on JVRC-1 (its description names the same four surfaces).
+TEST(Posture, CornicheHandStancesOnJvrc1) {
+  const std::string urdf = CORNICHE_SHARED_DIR "/robots/jvrc1/urdf/jvrc1.urdf";
+  if (!std::ifstream(urdf).good()) GTEST_SKIP() << "JVRC-1 not found: " << urdf;
+  expect_corniche_postures(
+      cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/tests/control/model/data/jvrc1.yaml"));
 }
 
 // A hand target 1 m above Mistral's reach: not ok, the message names the hand, the residual is
