@@ -6,20 +6,14 @@ namespace {
 
 using nlohmann::json;
 
-json pose_json(const scene::Pose& p) {
-  const auto& q = p.orientation;
-  return json{{"position", {p.position.x(), p.position.y(), p.position.z()}},
-              {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
-}
-
 template <int N>
 Eigen::Matrix<double, N, 1> vec(const json& j, const std::string& field) {
   if (!j.is_array() || j.size() != N) {
-    throw CommandJsonError(field + ": expected an array of " + std::to_string(N) + " numbers");
+    throw CommandJsonError(field, "expected an array of " + std::to_string(N) + " numbers");
   }
   Eigen::Matrix<double, N, 1> v;
   for (int i = 0; i < N; ++i) {
-    if (!j[i].is_number()) throw CommandJsonError(field + ": expected numbers");
+    if (!j[i].is_number()) throw CommandJsonError(field, "expected numbers");
     v[i] = j[i].get<double>();
   }
   return v;
@@ -41,16 +35,22 @@ T get(const json& j, const char* key, T fallback, const std::string& prefix = ""
   try {
     return j[key].get<T>();
   } catch (const json::exception&) {
-    throw CommandJsonError(prefix + key + ": wrong type");
+    throw CommandJsonError(prefix + key, "wrong type");
   }
 }
 
 }  // namespace
 
+json to_json(const scene::Pose& p) {
+  const auto& q = p.orientation;
+  return json{{"position", {p.position.x(), p.position.y(), p.position.z()}},
+              {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
 json to_json(const scene::Stance& s) {
   json contacts = json::array();
   for (const scene::Contact& k : s.contacts) {
-    json jk = pose_json(k.pose);
+    json jk = to_json(k.pose);
     jk["robot_surface"] = k.robot_surface;
     jk["environment_surface"] = k.environment_surface;
     if (k.friction) jk["friction"] = *k.friction;
@@ -63,15 +63,15 @@ json to_json(const scene::Stance& s) {
 }
 
 scene::Stance stance_from_json(const json& j, const std::string& field) {
-  if (!j.is_object()) throw CommandJsonError(field + ": expected an object");
+  if (!j.is_object()) throw CommandJsonError(field, "expected an object");
   scene::Stance s;
   s.label = get<std::string>(j, "label", "", field + ".");
   if (j.contains("contacts")) {
-    if (!j["contacts"].is_array()) throw CommandJsonError(field + ".contacts: expected an array");
+    if (!j["contacts"].is_array()) throw CommandJsonError(field + ".contacts", "expected an array");
     for (std::size_t i = 0; i < j["contacts"].size(); ++i) {
       const json& jk = j["contacts"][i];
       const std::string f = field + ".contacts[" + std::to_string(i) + "]";
-      if (!jk.is_object()) throw CommandJsonError(f + ": expected an object");
+      if (!jk.is_object()) throw CommandJsonError(f, "expected an object");
       scene::Contact k;
       k.robot_surface = get<std::string>(jk, "robot_surface", "", f + ".");
       k.environment_surface = get<std::string>(jk, "environment_surface", "", f + ".");
@@ -93,7 +93,7 @@ json to_json(const Command& c) {
          {"stance_label", c.stance_label},
          {"robot_surface", c.robot_surface},
          {"environment_surface", c.environment_surface},
-         {"pose", pose_json(c.pose)},
+         {"pose", to_json(c.pose)},
          {"duration", c.duration},
          {"object", c.object},
          {"steps", c.steps},
@@ -106,11 +106,11 @@ json to_json(const Command& c) {
 }
 
 Command command_from_json(const json& j) {
-  if (!j.is_object()) throw CommandJsonError("command: expected an object");
+  if (!j.is_object()) throw CommandJsonError("command", "expected an object");
   Command c;
   const std::string kind = get<std::string>(j, "kind", "");
   auto k = command_kind_from_string(kind);
-  if (!k) throw CommandJsonError("kind: '" + kind + "' is not a command");
+  if (!k) throw CommandJsonError("kind", "'" + kind + "' is not a command");
   c.kind = *k;
   c.id = get<std::uint64_t>(j, "id", 0);
   c.client = get<std::string>(j, "client", "");
@@ -126,7 +126,7 @@ Command command_from_json(const json& j) {
   c.scene = get<std::string>(j, "scene", "");
   const std::string clock = get<std::string>(j, "clock", "realtime");
   auto m = clock_mode_from_string(clock);
-  if (!m) throw CommandJsonError("clock: '" + clock + "' is not realtime, fast or stepped");
+  if (!m) throw CommandJsonError("clock", "'" + clock + "' is not realtime, fast or stepped");
   c.clock = *m;
   return c;
 }

@@ -4,15 +4,22 @@
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 
 #include "server/core/command.hpp"
 
 namespace corniche::core {
 
-/// A JSON command that cannot be read; what() names the field.
+/// A JSON command that cannot be read: what() is "<field>: <reason>".
 class CommandJsonError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  CommandJsonError(const std::string& field, const std::string& reason)
+      : std::runtime_error(field + ": " + reason), field_(field) {}
+  /// The offending field, e.g. "stance.contacts[1].position" (a reply's `field`).
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
 };
 
 /// Every field of the command (doubles round-trip exactly).
@@ -24,6 +31,8 @@ Command command_from_json(const nlohmann::json& j);
 /// (x y z w), friction?}], com?, duration?}.
 nlohmann::json to_json(const scene::Stance& s);
 scene::Stance stance_from_json(const nlohmann::json& j, const std::string& field = "stance");
+/// A pose as {position: [x, y, z], orientation: [x, y, z, w]} (the form every message uses).
+nlohmann::json to_json(const scene::Pose& p);
 /// {id, client, code, step, field, message, accepted}.
 nlohmann::json to_json(const Reply& r);
 

@@ -128,11 +128,9 @@ struct ViewerService::Impl {
     } catch (const core::CommandJsonError& e) {
       if (msg.contains("id") && msg["id"].is_number_unsigned())
         cmd.id = msg["id"].get<std::uint64_t>();
-      const std::string what = e.what();
-      const std::string field = what.substr(0, what.find(':'));
       ++errors;
-      server->send(client,
-                   reply_message(core::reject(cmd, core::ReplyCode::InvalidArgument, field, what)));
+      server->send(client, reply_message(core::reject(cmd, core::ReplyCode::InvalidArgument,
+                                                      e.field(), e.what())));
       return;
     }
     cmd.client = "web:" + std::to_string(client);

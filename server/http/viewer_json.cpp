@@ -13,11 +13,6 @@ json v3(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
 }
 
-json pose_to_json(const scene::Pose& p) {
-  const auto& q = p.orientation;
-  return json{{"position", v3(p.position)}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
-}
-
 template <class T>
 json opt(const std::optional<T>& v) {
   return v ? json(*v) : json(nullptr);
@@ -62,7 +57,7 @@ json state_to_json(const core::Snapshot& s, const StateExtras& extras) {
       {"objects", s.layout ? s.layout->object_names : std::vector<std::string>{}},
       {"fallen", s.fallen},
       {"done", s.done},
-      {"base", pose_to_json(s.base)},
+      {"base", core::to_json(s.base)},
       {"com", v3(s.com)},
       {"com_velocity", v3(s.com_velocity)},
       {"com_plan", extras.com_plan ? v3(*extras.com_plan) : json(nullptr)},

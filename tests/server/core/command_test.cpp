@@ -77,6 +77,27 @@ TEST(CommandJson, RoundTripIsExact) {
   EXPECT_THROW(command_from_json(nlohmann::json{{"kind", "fly"}}), CommandJsonError);
 }
 
+TEST(CommandJson, AnUnreadableFieldIsNamedWhereverItIs) {
+  // the field a reply names (the browser path takes it from here), for nested and top fields
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"kind": "fly"})", "kind"},
+      {R"({"kind": "pause", "id": "seven"})", "id"},
+      {R"({"kind": "move_contact", "pose": {"position": [0, 1]}})", "pose.position"},
+      {R"({"kind": "insert_stance", "stance": {"contacts": [{}, {"position": [0, 0, "z"]}]}})",
+       "stance.contacts[1].position"},
+      {R"({"kind": "set_clock", "clock": "warp"})", "clock"},
+  };
+  for (const auto& [text, field] : cases) {
+    try {
+      command_from_json(nlohmann::json::parse(text));
+      ADD_FAILURE() << text << " was read";
+    } catch (const CommandJsonError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(field) + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(CommandQueue, EveryCommandGetsExactlyOneReply) {
   CommandQueue q(2);
   int replies = 0;
