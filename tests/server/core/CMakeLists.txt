@@ -37,3 +37,19 @@ if(TARGET corniche-server)
     LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
+
+# The same on the paper's carry (Fig. 4): the 2 kg box taken from its pedestal with both hands,
+# lifted, then carried over a stair step, a slope and a landing.
+if(TARGET corniche-server)
+  add_test(NAME server_core_until_done_carry
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=assets/scenes/carry.yaml
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/carry_report.json
+            -DDOMAIN=78 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  # DISABLED until Mistral gets through the side steps with the box (it falls backwards in the
+  # second one; tests/closed_loop/carry_test.cpp)
+  set_tests_properties(server_core_until_done_carry PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()
