@@ -1,12 +1,13 @@
 # Commands on a standing robot (stepped clock): each bad command is rejected with its own code
-# and changes nothing; good ones take effect at the step they were applied.
+# and changes nothing; good ones take effect at the step they were applied. (The left foot of
+# stance 4 is a future placement; that of stance 2 is the initial one, held since stance 0.)
 name: commands on a standing robot
 timeout: 120
 steps:
   - command: {kind: set_clock, clock: stepped}
   - command: {kind: step, steps: 200}
   - wait: {state: "step == 200 and paused == true", timeout: 30}
-  - command: {kind: move_contact, stance_index: 2, robot_surface: left_foot, position: [.nan, 0.1, 0.0]}
+  - command: {kind: move_contact, stance_index: 4, robot_surface: left_foot, position: [.nan, 0.1, 0.0]}
     expect: {code: invalid_value, field: pose}
   - command: {kind: set_timing, stance_index: 2, duration: .inf}
     expect: {code: invalid_value, field: duration}
@@ -16,14 +17,14 @@ steps:
     expect: {code: unknown_stance, field: stance_label}
   - command: {kind: move_contact, stance_index: 2, robot_surface: tail, position: [0.1, 0.1, 0.0]}
     expect: {code: unknown_surface, field: robot_surface}
-  - command: {kind: move_contact, stance_index: 2, robot_surface: left_foot, environment_surface: lava,
+  - command: {kind: move_contact, stance_index: 4, robot_surface: left_foot, environment_surface: lava,
               position: [0.1, 0.1, 0.0]}
     expect: {code: unknown_surface, field: environment_surface}
-  - command: {kind: move_contact, stance_index: 2, robot_surface: left_foot, position: [0.1, 0.1, 0.3]}
+  - command: {kind: move_contact, stance_index: 4, robot_surface: left_foot, position: [0.1, 0.1, 0.3]}
     expect: {code: contact_off_surface, field: pose}
   - command: {kind: move_contact, stance_index: 0, robot_surface: left_foot, position: [0.0, 0.1, 0.0]}
     expect: {code: stance_locked, field: stance_index}
-  - command: {kind: move_contact, stance_index: 2, robot_surface: left_foot, position: [3.0, 0.1, 0.0]}
+  - command: {kind: move_contact, stance_index: 4, robot_surface: left_foot, position: [3.0, 0.1, 0.0]}
     expect: {code: infeasible, field: pose}
   - command: {kind: pickup, object: unicorn}
     expect: {code: unknown_object, field: object}
