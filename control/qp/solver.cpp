@@ -94,6 +94,9 @@ struct Solver::Workspace {
   // only run over that support.
   enum class Source { Own, GivenLower, GivenUpper } source = Source::Own;
   bool upper() const { return source == Source::GivenUpper; }
+  // An upper factor whose columns [tri, n) are zero above the diagonal (decoupled variables,
+  // such as padded contact slots): the triangular solves only run over [0, tri).
+  int tri = 0;
   int sup_lo(int row) const { return upper() ? 0 : rows.first(row); }
   int sup_hi(int row) const { return upper() ? rows.last(row) + 1 : dims.n; }
   bool proximal = false;
@@ -253,9 +256,11 @@ struct Solver::Workspace {
     rows.axpy(row, static_cast<double>(side), m.data());
     const int lo = sup_lo(row), hi = sup_hi(row);
     if (hi <= lo) return;
-    if (upper())
-      L.topLeftCorner(hi, hi).triangularView<Eigen::Upper>().solveInPlace(m.head(hi));
-    else
+    if (upper()) {
+      const int h = std::min(hi, tri);
+      if (hi > h) m.segment(h, hi - h).array() /= L.diagonal().segment(h, hi - h).array();
+      L.topLeftCorner(h, h).triangularView<Eigen::Upper>().solveInPlace(m.head(h));
+    } else
       L.block(lo, lo, n - lo, n - lo)
           .triangularView<Eigen::Lower>()
           .solveInPlace(m.segment(lo, n - lo));
@@ -264,16 +269,18 @@ struct Solver::Workspace {
   // y ← F⁻¹ y and y ← F⁻ᵀ y (y of size n) for the factor in L.
   void forward_solve(Eigen::Ref<Eigen::VectorXd> y) const {
     const int n = dims.n;
-    if (upper())
-      L.topLeftCorner(n, n).triangularView<Eigen::Upper>().solveInPlace(y);
-    else
+    if (upper()) {
+      y.tail(n - tri).array() /= L.diagonal().segment(tri, n - tri).array();
+      L.topLeftCorner(tri, tri).triangularView<Eigen::Upper>().solveInPlace(y.head(tri));
+    } else
       L.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(y);
   }
   void back_solve(Eigen::Ref<Eigen::VectorXd> y) const {
     const int n = dims.n;
-    if (upper())
-      L.topLeftCorner(n, n).triangularView<Eigen::Upper>().adjoint().solveInPlace(y);
-    else
+    if (upper()) {
+      y.tail(n - tri).array() /= L.diagonal().segment(tri, n - tri).array();
+      L.topLeftCorner(tri, tri).triangularView<Eigen::Upper>().adjoint().solveInPlace(y.head(tri));
+    } else
       L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(y);
   }
 
@@ -307,6 +314,9 @@ struct Solver::Workspace {
       if (!(L(c, c) > 1e-8 * dmax))
         return say("factor diagonal %d = %g is not positive (relative to %g)", c, L(c, c), dmax);
     source = up ? Source::GivenUpper : Source::GivenLower;
+    tri = n;
+    if (up)
+      while (tri > 0 && L.col(tri - 1).head(tri - 1).isZero(0.0)) --tri;
     proximal = false;
     eps = 0.0;
     h_scale = 1.0;

@@ -231,6 +231,50 @@ TEST(SolveFactored, InPlaceFactorGivesTheSameSolution) {
   EXPECT_TRUE(in_place.x().allFinite());
 }
 
+// An upper factor with a decoupled diagonal tail (padded variables): the solves skip the tail's
+// triangle; rows on the tail and across it still give the dense solve's optimum.
+TEST(SolveFactored, DecoupledDiagonalTail) {
+  std::mt19937 rng(18);
+  Mpc mpc(5, 6, 12, rng);
+  const int n1 = 60, nt = 12, n = n1 + nt;
+  Eigen::MatrixXd F1(n1, n1);
+  ASSERT_EQ(mpc.cf.compute(F1), -1);
+  const Problem p1 = mpc_problem(mpc, rng);
+  Problem p({n, p1.dimensions().n_eq, p1.dimensions().n_ineq + 2});
+  p.H.setZero();
+  p.H.topLeftCorner(n1, n1) = mpc.H;
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
+  F.topLeftCorner(n1, n1) = F1.triangularView<Eigen::Upper>();
+  for (int j = n1; j < n; ++j) {
+    F(j, j) = 0.5 + 0.1 * (j - n1);
+    p.H(j, j) = F(j, j) * F(j, j);
+  }
+  p.g.head(n1) = p1.g;
+  p.g.tail(nt).setConstant(2.0);  // pushes the tail variables onto their bounds
+  p.lb.head(n1) = p1.lb;
+  p.ub.head(n1) = p1.ub;
+  p.lb.tail(nt).setConstant(-0.5);
+  p.A_eq.leftCols(n1) = p1.A_eq;
+  p.b_eq = p1.b_eq;
+  const int ni = p1.dimensions().n_ineq;
+  p.A.topLeftCorner(ni, n1) = p1.A;
+  p.l.head(ni) = p1.l;
+  p.u.head(ni) = p1.u;
+  p.A(ni, 3) = 1.0, p.A(ni, n1 + 2) = 1.0, p.l[ni] = 0.2;  // across the tail boundary
+  p.A(ni + 1, n1 + 5) = 1.0, p.A(ni + 1, n1 + 7) = -1.0, p.u[ni + 1] = -0.1;  // tail only
+  Solver dense(p.dimensions()), structured(p.dimensions());
+  ASSERT_EQ(dense.solve(p).status, Status::Optimal);
+  const Result r = structured.solve_factored(p, F, Triangle::Upper);
+  ASSERT_EQ(r.status, Status::Optimal) << r.message;
+  EXPECT_LE((structured.x() - dense.x()).lpNorm<Eigen::Infinity>(),
+            1e-8 * (1.0 + dense.x().lpNorm<Eigen::Infinity>()));
+  const KktResiduals kkt = kkt_residuals(p, structured.x(), structured.y_eq(), structured.y_ineq(),
+                                         structured.y_bounds());
+  EXPECT_LE(kkt.max(), 1e-9);
+  EXPECT_NE(structured.y_ineq()[ni], 0.0);       // the crossing row is active
+  EXPECT_LT(structured.y_bounds()[n - 1], 0.0);  // a tail bound is active
+}
+
 TEST(SolveFactored, RejectsABadFactor) {
   std::mt19937 rng(15);
   Mpc mpc(3, 6, 6, rng);
