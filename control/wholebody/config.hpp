@@ -13,8 +13,13 @@ struct TaskWeights {
   /// regulating L to 0) our flat walk in Bullet drifts sideways and falls after ~6 s, while
   /// without it it completes, so the default is 0 (the paper also disables it in V-B).
   double momentum_xy = 0.0;
-  double lz_dot = 0.0;                ///< track the preview's L̇z (future-work option; 0 = off)
-  double posture = 2.0;               ///< posture (paper: 2)
+  double lz_dot = 0.0;  ///< track the preview's L̇z (future-work option; 0 = off)
+  /// Posture (paper: 2). Ours acts on q̈ of all 30 joints and the base orientation in rad/s²
+  /// (kp 25, kd 10), against the CoM task in m/s²; at 2 it pulls the legs to the stance
+  /// posture hard enough that the 0.25 m steps of flat_long let the CoM drift sideways
+  /// (L_x builds up in single support) and the robot falls at 3.6 s (the QP then failed on the
+  /// dampers). At 0.2 flat_long completes (CoM RMS 1.9 mm) and flat improves (1.5 vs 1.75 mm).
+  double posture = 0.2;
   double target_position = 20.0;      ///< contact target position (paper: 20)
   double target_orientation = 150.0;  ///< contact target orientation (paper: 150)
   double wrist_force = 1e-3;        ///< holding force on both wrists, per N² of normal force error

@@ -8,3 +8,7 @@ if(TARGET corniche_sim AND TARGET corniche_wholebody)
   corniche_add_test(NAME closed_loop_corniche_test SOURCES corniche_test.cpp
     LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
 endif()
+if(TARGET corniche_sim AND TARGET corniche_wholebody)
+  corniche_add_test(NAME closed_loop_flat_long_test SOURCES flat_long_test.cpp
+    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
+endif()

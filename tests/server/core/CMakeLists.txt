@@ -53,3 +53,17 @@ if(TARGET corniche-server)
     LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
+
+# The same on the long flat walk (10 m in 0.25 m steps, 44 s of simulated time; ~30 s wall on
+# the loaded 2-core machine).
+if(TARGET corniche-server)
+  add_test(NAME server_core_until_done_flat_long
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=assets/scenes/flat_long.yaml
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/flat_long_report.json
+            -DDOMAIN=79 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  set_tests_properties(server_core_until_done_flat_long PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()
