@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "control/model/center_of_mass.hpp"
+#include "control/model/configuration.hpp"
 #include "control/model/forward_dynamics.hpp"
 #include "control/model/jacobian.hpp"
 #include "control/model/kinematics.hpp"
@@ -163,4 +164,52 @@ TEST_F(Mistral, JointDampersStayFeasibleAndBrakeBeforeTheLimit) {
     }
     EXPECT_NEAR(v(6 + j), 0.0, 0.05) << "start " << start;
   }
+}
+
+// The centroidal momentum the momentum task uses (data().hg = A_G v, data().dAg_v = Ȧ_G v,
+// world axes at the CoM, from computeAllTerms) against central finite differences of the
+// momentum computed by a second path (Σ over bodies of their spatial momenta, moved to the CoM)
+// along q(t) = q ⊕ (t v + t²/2 a), v(t) = v + t a: ḣ = A_G a + Ȧ_G v.
+TEST_F(Mistral, CentroidalMomentumAndItsRateMatchFiniteDifferences) {
+  const cm::Model& m = robot->model;
+  cw::WholeBodyController wbc(m, *robot, cw::ControllerConfig{});
+  Eigen::VectorXd q = robot->q_half_sitting;
+  q.head<3>() << 0.1, -0.2, 0.8;
+  Eigen::Vector4d quat(0.1, -0.2, 0.3, 0.9);  // x y z w: a tilted, turned base
+  quat.normalize();
+  q.segment<4>(3) = quat;
+  Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(m.nv, -0.6, 0.7);
+  Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(m.nv, 0.9, -1.1);
+  // Second path: momentum from the composite of link inertias, h = Σ X_iᵀ I_i v_i at the CoM.
+  auto momentum = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+    cm::Data d(m);
+    cm::forwardKinematics(m, d, qq, vv);
+    const Eigen::Vector3d c = cm::centerOfMass(m, d, qq);
+    Eigen::Matrix<double, 6, 1> h = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int i = 0; i < static_cast<int>(m.bodies.size()); ++i) {
+      const auto& X = d.X_world_body[static_cast<std::size_t>(i)];
+      const auto& I = m.bodies[static_cast<std::size_t>(i)].inertia;
+      const auto& vb = d.v_body[static_cast<std::size_t>(i)];  // body twist in body axes
+      const Eigen::Vector3d com_i = X.p + X.R * I.com();
+      const Eigen::Vector3d w = X.R * vb.w;
+      const Eigen::Vector3d vc = X.R * (vb.v + vb.w.cross(I.com()));
+      const Eigen::Matrix3d Ic = X.R * I.inertiaAboutCom() * X.R.transpose();
+      h.head<3>() += I.m * vc;
+      h.tail<3>() += Ic * w + (com_i - c).cross(I.m * vc);
+    }
+    return h;
+  };
+  wbc.update_model(q, v);
+  const Eigen::Matrix<double, 6, 1> h0 = momentum(q, v);
+  EXPECT_LT((wbc.data().hg - h0).norm(), 1e-9 * (1.0 + h0.norm()));
+  const double eps = 1e-6;
+  auto at = [&](double t) {
+    Eigen::VectorXd qt(m.nq);
+    cm::integrate(m, q, t * v + 0.5 * t * t * a, 1.0, qt);
+    return momentum(qt, v + t * a);
+  };
+  const Eigen::Matrix<double, 6, 1> hdot_fd = (at(eps) - at(-eps)) / (2 * eps);
+  const Eigen::Matrix<double, 6, 1> hdot = wbc.data().Ag * a + wbc.data().dAg_v;
+  EXPECT_LT((hdot - hdot_fd).norm(), 1e-5 * (1.0 + hdot.norm())) << hdot.transpose() << "\n"
+                                                                 << hdot_fd.transpose();
 }
