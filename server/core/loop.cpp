@@ -69,6 +69,7 @@ struct Loop::Impl {
   PlantState state;
   JointTargets targets;
   std::unique_ptr<JournalWriter> journal;
+  std::FILE* lz_csv = nullptr;  // buffered by stdio: a row costs no allocation
   std::deque<JournalEntry> scheduled;
   std::vector<PendingCommand> pending;
   SnapshotPool pool;
@@ -103,10 +104,20 @@ struct Loop::Impl {
       : self(s), config(std::move(c)), factory(std::move(f)), scene_file(file) {
     install(factory(scene_file));
     clock = config.clock;
+    if (!config.lz_csv.empty()) {
+      lz_csv = std::fopen(config.lz_csv.c_str(), "w");
+      if (lz_csv == nullptr)
+        throw std::runtime_error(config.lz_csv.string() + ": cannot be written (--lz-csv)");
+      std::fprintf(lz_csv, "t,lz_dot_wholebody,lz_dot_preview,stance,held\n");
+    }
     if (!config.journal.empty()) {
       journal = std::make_unique<JournalWriter>(
           config.journal, JournalHeader{config.robot_file, scene_file.string(), dt});
     }
+  }
+
+  ~Impl() {
+    if (lz_csv != nullptr) std::fclose(lz_csv);
   }
 
   void install(World w) {
@@ -198,7 +209,20 @@ struct Loop::Impl {
     }
   }
 
+  void write_lz_row() {
+    const BrainStatus& b = world.brain->status();
+    if (lz_csv == nullptr || !b.has_lz || !b.has_com_plan) return;
+    int held = -1;
+    if (!b.held_object.empty()) {
+      for (std::size_t i = 0; i < world.scene->objects.size(); ++i)
+        if (world.scene->objects[i].name == b.held_object) held = static_cast<int>(i);
+    }
+    std::fprintf(lz_csv, "%.3f,%.6g,%.6g,%d,%d\n", static_cast<double>(step) * dt,
+                 b.lz_dot_wholebody, b.lz_dot_preview, b.active_stance, held);
+  }
+
   void figures() {
+    write_lz_row();
     const BrainStatus& b = world.brain->status();
     if (b.has_com_plan) {
       const Eigen::Vector3d& com = b.has_com_measured ? b.com_measured : state.com;
@@ -414,6 +438,7 @@ struct Loop::Impl {
     r.state_hash = state_hash(state);
     r.stop_reason = *why;
     if (journal) journal->finish(tick, r.state_hash);
+    if (lz_csv != nullptr) std::fclose(lz_csv), lz_csv = nullptr;
     return r;
   }
 };

@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
   app.add_option("--report", report, "write the run's figures to this JSON file at exit");
   app.add_option("--duration", duration, "stop after this many seconds of simulated time");
   app.add_option("--journal", journal, "write every applied command with its tick to this file");
+  std::string lz_csv;
+  app.add_option("--lz-csv", lz_csv,
+                 "write L̇z of the whole body and of the preview per step to this CSV (Fig. 5): "
+                 "t,lz_dot_wholebody,lz_dot_preview,stance,held");
   app.add_option("--replay", replay,
                  "re-apply a journal at its ticks (exit 1 if the final state differs)");
   app.add_option("--state-rate", state_rate,
@@ -121,6 +125,7 @@ int main(int argc, char** argv) {
     cfg.duration_s = duration;
     cfg.until_done = until_done;
     cfg.journal = journal;
+    cfg.lz_csv = lz_csv;
     std::optional<core::Journal> replayed;
     if (!replay.empty()) {
       replayed = core::read_journal(replay);

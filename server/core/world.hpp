@@ -76,6 +76,10 @@ struct BrainStatus {
   bool has_com_measured = false;
   Eigen::Vector3d com_measured = Eigen::Vector3d::Zero();  ///< CoM the brain tracks the plan with
   std::shared_ptr<const PlanView> plan;                    ///< latest plan, null if none
+  /// L̇z about the CoM along the preferred axis (the paper's Fig. 5), N m: the whole body's by
+  /// finite difference and the preview's a-posteriori value; has_lz false when not computed.
+  bool has_lz = false;
+  double lz_dot_wholebody = 0.0, lz_dot_preview = 0.0;
 };
 
 /// Timing figures of the controller, ms (zero when it has none).
