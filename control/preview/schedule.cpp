@@ -30,6 +30,33 @@ void simplify(const std::vector<Eigen::Vector3d>& p, std::size_t first, std::siz
   }
 }
 
+// Piecewise-linear s(t) through the knots, held at the end values outside them.
+double knot_value(const std::vector<double>& t, const std::vector<double>& a, double x) {
+  if (x <= t.front()) return a.front();
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (x < t[i]) {
+      const double h = t[i] - t[i - 1];
+      return h > 0 ? a[i - 1] + (a[i] - a[i - 1]) * (x - t[i - 1]) / h : a[i];
+    }
+  return a.back();
+}
+
+// ∫_{t.front()}^{x} s(τ) dτ of knot_value (x may lie outside the knots).
+double knot_integral(const std::vector<double>& t, const std::vector<double>& a, double x) {
+  if (x <= t.front()) return a.front() * (x - t.front());
+  double sum = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double hi = std::min(x, t[i]);
+    const double h = t[i] - t[i - 1];
+    if (hi > t[i - 1] && h > 0) {
+      const double a_hi = a[i - 1] + (a[i] - a[i - 1]) * (hi - t[i - 1]) / h;
+      sum += 0.5 * (a[i - 1] + a_hi) * (hi - t[i - 1]);
+    }
+    if (x <= t[i]) return sum;
+  }
+  return sum + a.back() * (x - t.back());
+}
+
 }  // namespace
 
 void ExternalWrench::at(double t, Eigen::Vector3d& force, Eigen::Vector3d& moment) const {
@@ -59,16 +86,28 @@ void ReferencePath::at(double t, Eigen::Vector3d& position, Eigen::Vector3d& vel
     if (!points.empty() && t < begin) position = points.front();
     return;
   }
-  if (t <= begin) {
-    position = points.front();
-    return;
+  const double total = arc.back();
+  double s = 0.0, speed = 0.0;
+  if (window > 0.0 && knot_time.size() >= 2 && knot_arc.size() == knot_time.size()) {
+    // Windowed reading of the paper's constant speed (Section III-C): with one sequence-wide
+    // speed, slow stances (2.5 s hand placements after a walk) slow the walk itself and the CoM
+    // ends behind the feet; the speed averaged over the stances within `window` follows each
+    // part and stays continuous (the paper's objection to per-stance interpolation was abrupt
+    // acceleration changes; here the acceleration is bounded by Δspeed / window).
+    const double h = 0.5 * window;
+    s = (knot_integral(knot_time, knot_arc, t + h) - knot_integral(knot_time, knot_arc, t - h)) /
+        window;
+    speed =
+        (knot_value(knot_time, knot_arc, t + h) - knot_value(knot_time, knot_arc, t - h)) / window;
+  } else {
+    if (t <= begin || t >= end) {
+      position = t <= begin ? points.front() : points.back();
+      return;
+    }
+    speed = total / (end - begin);
+    s = speed * (t - begin);
   }
-  if (t >= end) {
-    position = points.back();
-    return;
-  }
-  const double total = arc.back(), speed = total / (end - begin);
-  const double s = speed * (t - begin);
+  s = std::clamp(s, 0.0, total);
   std::size_t i = 1;
   while (i + 1 < points.size() && arc[i] < s) ++i;
   const double seg = arc[i] - arc[i - 1];
@@ -198,6 +237,25 @@ Schedule make_schedule(const stance::StanceSequence& seq, double robot_mass,
   }
   s.com_reference.begin = seq.times.front();
   s.com_reference.end = seq.times.back();
+  // Knots: each stance CoM projected on its gross segment (kept points exactly), monotone.
+  if (options.reference_window > 0.0 && s.com_reference.points.size() >= 2) {
+    const ReferencePath& r = s.com_reference;
+    std::size_t seg = 1;
+    double last = 0.0;
+    for (std::size_t v = 0; v < coms.size(); ++v) {
+      const Eigen::Vector3d d = r.points[seg] - r.points[seg - 1];
+      const double len = r.arc[seg] - r.arc[seg - 1];
+      const double along =
+          len > 0 ? std::clamp((coms[v] - r.points[seg - 1]).dot(d) / len, 0.0, len) : 0.0;
+      last = std::max(last, r.arc[seg - 1] + along);
+      s.com_reference.knot_time.push_back(seq.times[v]);
+      s.com_reference.knot_arc.push_back(last);
+      // A kept point ends its segment: the next stances are on the next one.
+      if (keep[v] && seg + 1 < r.points.size() && (coms[v] - r.points[seg]).norm() < 1e-9) ++seg;
+    }
+    s.com_reference.knot_arc.back() = r.arc.back();
+    s.com_reference.window = options.reference_window;
+  }
   s.final_com = coms.back();
   s.final_time = seq.times.back();
   for (const stance::Pickup& p : pickups) s.mass_changes.push_back({p.time, p.mass, p.position});

@@ -59,11 +59,19 @@ struct MassChange {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< (3) object CoM, world
 };
 
-/// A polyline CoM reference traversed at constant speed between two times (Section III-C).
+/// A polyline CoM reference (Section III-C's gross segments). Without knots it is traversed at
+/// one constant speed between `begin` and `end`. With knots (make_schedule) the arc length
+/// travelled is the stance-by-stance piecewise-linear s(t) through (knot_time, knot_arc)
+/// averaged over a sliding window of `window` seconds: a constant speed over the stances of the
+/// window, which follows the fast and slow parts of a long sequence, with bounded acceleration
+/// (at most the speed change over the window divided by it).
 struct ReferencePath {
   std::vector<Eigen::Vector3d> points;  ///< (n x 3) world, n ≥ 1
   std::vector<double> arc;              ///< cumulative length at each point
   double begin = 0.0, end = 0.0;        ///< s: at points.front() / points.back()
+  std::vector<double> knot_time;        ///< (m) stance times t_ν, sorted (empty: constant speed)
+  std::vector<double> knot_arc;         ///< (m) arc length of stance ν's CoM, non-decreasing
+  double window = 0.0;                  ///< s, averaging window (> 0 to use the knots)
 
   /// Reference position and velocity (world) at time t, held at the ends.
   void at(double t, Eigen::Vector3d& position, Eigen::Vector3d& velocity) const;
@@ -98,6 +106,12 @@ struct ScheduleOptions {
   double path_tolerance = 0.1;
   /// Preferred axis w3 (world); zero means against gravity (the gravity-aligned frame).
   Eigen::Vector3d preferred_axis = Eigen::Vector3d::Zero();
+  /// Sliding window of the CoM reference's speed, s (ReferencePath::window); 0 gives the single
+  /// constant speed first → last stance. 3 s = the preview window (Section V-A): the paper's
+  /// constant speed, read over the stances each receding-horizon window sees. On corniche
+  /// 1.5 s still lets the robot fall in the first hand placement, 3 s keeps it up (CoM RMS
+  /// 1.8 mm); flat completes with both.
+  double reference_window = 3.0;
 };
 
 /// The gravity-aligned frame: w3 = −g/|g|, w1 the world x axis made orthogonal to w3.

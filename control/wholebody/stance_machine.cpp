@@ -17,6 +17,15 @@ model::SE3 pose_se3(const Eigen::Matrix<double, 7, 1>& p) {
 }
 
 constexpr double kGraspFrictionMargin = 0.5;
+// Approach from above: a link starting more than kAboveDepth below its target surface's plane
+// rises to kAboveClearance over the surface's plane (first kAboveRiseFraction of the
+// transition), moves across to over the contact point (until kAboveSwingFraction), then
+// descends along the normal (a foot onto the 0.1 m carry step is not
+// concerned; the corniche hand starts 0.22 m under the plank top).
+constexpr double kAboveDepth = 0.12;
+constexpr double kAboveClearance = 0.08;
+constexpr double kAboveRiseFraction = 0.35;
+constexpr double kAboveSwingFraction = 0.7;
 
 }  // namespace
 
@@ -87,12 +96,38 @@ void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
     const Eigen::Vector3d p = d.X_world_frame[static_cast<std::size_t>(f)].p;
     const stance::Contact& c = seq_->stances[static_cast<std::size_t>(nu + 1)]
                                    .contacts[static_cast<std::size_t>(tr.moving_contact)];
-    if (tr.swing) {
+    swing_q0_ = Eigen::Quaterniond(d.X_world_frame[static_cast<std::size_t>(f)].R);
+    swing_goal_ = c.position();
+    descent_ = 0.0;
+    rotation_start_ = t;
+    const double t_end = std::max(tr.end, t + 0.1);
+    const double depth = (c.position() - p).dot(c.normal());
+    if (depth > kAboveDepth) {
+      // A surface above the link (a hand onto the corniche plank): eq. (16)'s lift is
+      // perpendicular to the chord, so the link would rise under the surface and push on its
+      // underside or edge. Rise along n to clearance over the surface's plane, move across to
+      // over the contact point, then come down along −n onto it (three smooth legs).
+      const double t0 = std::max(t, tr.swing ? tr.swing->start_time() : t);
+      descent_ = kAboveClearance;
+      above_[0] = p;
+      above_[1] = p + (depth + descent_) * c.normal();
+      above_[2] = c.position() + descent_ * c.normal();
+      above_times_[0] = t0;
+      above_times_[1] = t0 + kAboveRiseFraction * (t_end - t0);
+      above_times_[2] = t0 + kAboveSwingFraction * (t_end - t0);
+      descent_start_ = above_times_[2];
+      swing_ = stance::SwingTrajectory(above_[2], c.position(), c.normal(), descent_start_, t_end);
+      rotation_end_ = descent_start_;
+    } else if (tr.swing) {
       swing_ = *tr.swing;
       swing_.replan(p, std::max(t, swing_.start_time()));
+      swing_goal_ = swing_.target();
+      rotation_end_ = swing_.end_time();
     } else {
-      swing_ = stance::SwingTrajectory(p, c.position(), c.normal(), t, std::max(tr.end, t + 0.1));
+      swing_ = stance::SwingTrajectory(p, c.position(), c.normal(), t, t_end);
+      rotation_end_ = t_end;
     }
+    swing_end_ = descent_ > 0.0 ? t_end : swing_.end_time();
     swing_ready_ = true;
   }
 }
@@ -241,16 +276,44 @@ void StanceMachine::fill(double t, const MeasuredState& m, const model::Data& d,
       const model::SE3 X = contact_target(c, m);
       FrameTarget& ft = ref.targets[static_cast<std::size_t>(ref.n_targets++)];
       ft.frame = robot_.contacts[static_cast<std::size_t>(surface)].frame_id;
-      const Eigen::Vector3d offset = X.p - swing_.target();  // object moved since planning
+      const Eigen::Vector3d offset = X.p - swing_goal_;  // object moved since planning
       ft.position = swing_.position(t) + offset;
       ft.velocity = swing_.velocity(t);
       ft.acceleration = swing_.acceleration(t);
-      if (t > swing_.end_time()) {
-        // Approach: keep pressing slowly along the contact normal until the contact is felt.
-        ft.position -= X.R.col(2) * config_.machine.approach_speed * (t - swing_.end_time());
-        ft.velocity = -X.R.col(2) * config_.machine.approach_speed;
+      if (descent_ > 0.0 && t <= descent_start_) {
+        // Rise, then across: smooth (cubic) legs, at rest at each corner.
+        const int leg = t < above_times_[1] ? 0 : 1;
+        const double T = std::max(above_times_[leg + 1] - above_times_[leg], 1e-3);
+        const double u = std::clamp((t - above_times_[leg]) / T, 0.0, 1.0);
+        const Eigen::Vector3d dp = above_[leg + 1] - above_[leg];
+        ft.position = above_[leg] + dp * (u * u * (3.0 - 2.0 * u)) + offset;
+        ft.velocity = dp * (6.0 * u * (1.0 - u) / T);
+        ft.acceleration = dp * ((6.0 - 12.0 * u) / (T * T));
+      } else if (descent_ > 0.0) {
+        ft.position = above_[2] + offset;
+        ft.velocity.setZero();
+        ft.acceleration.setZero();
+        // Descent from above along −n, smooth (cubic) timing, zero velocity at both ends.
+        const double T = std::max(swing_end_ - descent_start_, 1e-3);
+        const double u = std::clamp((t - descent_start_) / T, 0.0, 1.0);
+        const double inside = u < 1.0 ? 1.0 : 0.0;
+        const Eigen::Vector3d n = X.R.col(2);
+        ft.position -= n * (descent_ * u * u * (3.0 - 2.0 * u));
+        ft.velocity = -n * (inside * descent_ * 6.0 * u * (1.0 - u) / T);
+        ft.acceleration = -n * (inside * descent_ * (6.0 - 12.0 * u) / (T * T));
       }
-      ft.rotation = X.R;
+      if (t > swing_end_) {
+        // Approach: keep pressing slowly along the contact normal until the contact is felt.
+        ft.position -= X.R.col(2) * config_.machine.approach_speed * (t - swing_end_);
+        ft.velocity = -X.R.col(2) * config_.machine.approach_speed;
+        ft.acceleration.setZero();
+      }
+      // The orientation turns from the link's at the swing start to the target's over the swing
+      // (the target's from the first instant saturates the arm on the ~90° corniche palm turn).
+      const double Tr = std::max(rotation_end_ - rotation_start_, 1e-3);
+      const double ur = std::clamp((t - rotation_start_) / Tr, 0.0, 1.0);
+      ft.rotation =
+          swing_q0_.slerp(ur * ur * (3.0 - 2.0 * ur), Eigen::Quaterniond(X.R)).toRotationMatrix();
       ft.position_weight = w.target_position;
       ft.orientation_weight = w.target_orientation;
     }

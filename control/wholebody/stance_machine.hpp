@@ -9,12 +9,15 @@
 // - make: the contacts of stance ν are held, the moving link follows its swing (recomputed from
 //   the link's actual position when the swing starts), then approaches along the contact normal
 //   until the simulator measures the contact; a contact not made `contact_timeout` after t_ν+1
-//   fails the run.
+//   fails the run. A link starting well below its target surface (a hand onto the corniche
+//   plank) rises along the normal, moves across and comes down onto it instead of eq. (16);
+//   the orientation turns from the link's to the target's over the swing.
 // Contacts on an object (grasps) become reciprocal contacts of the QP once every grasp contact
 // of the stance is made (the robot + object switch of Section IV).
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -90,6 +93,16 @@ class StanceMachine {
   MachineState s_;
   stance::SwingTrajectory swing_;
   bool swing_ready_ = false;
+  // Make transitions: the link orientation at the swing start (slerped to the target's over
+  // [swing start, rotation_end_]), the contact point planned for (p1), and, for a surface above
+  // the link's start, the descent along −n from p1 + descent_ n over [descent_start_, swing_end_].
+  Eigen::Quaterniond swing_q0_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d swing_goal_ = Eigen::Vector3d::Zero();
+  double descent_ = 0.0;
+  Eigen::Vector3d above_[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                               Eigen::Vector3d::Zero()};  ///< start, risen, over the contact
+  double above_times_[3] = {0.0, 0.0, 0.0};               ///< start of rise, across, descent
+  double descent_start_ = 0.0, swing_end_ = 0.0, rotation_start_ = 0.0, rotation_end_ = 0.0;
   bool made_ = false;     ///< the moving contact of a make transition is made
   bool begun_ = false;    ///< the first transition has been started
   bool restart_ = false;  ///< resume(): begin the current transition again at the next advance

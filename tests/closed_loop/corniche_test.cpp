@@ -58,11 +58,22 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
     world.set_feedforward(cmd.tau);
     world.step();
     const auto& s = c.snapshot();
-    if (debug && world.steps() % 100 == 0)
-      std::printf("t %.2f %s/%s st %d->%d com %.3f %.3f %.3f plan %.3f %.3f %.3f base z %.3f %s\n",
-                  world.time(), cw::to_string(s.status), cw::to_string(s.phase), s.stance_index,
-                  s.target_stance, s.com_measured.x(), s.com_measured.y(), s.com_measured.z(),
-                  s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), world.q()(2), s.failure.c_str());
+    if (debug && world.steps() % 100 == 0) {
+      cm::forwardKinematics(robot.model, d, world.q());
+      cm::updateFramePlacements(robot.model, d);
+      const Eigen::Vector3d palm =
+          d.X_world_frame[static_cast<std::size_t>(
+                              robot.contacts[static_cast<std::size_t>(lh)].frame_id)]
+              .p;
+      std::printf(
+          "t %.2f %s/%s st %d->%d com %.3f %.3f %.3f plan %.3f %.3f %.3f base z %.3f palm %.3f "
+          "%.3f "
+          "%.3f %s\n",
+          world.time(), cw::to_string(s.status), cw::to_string(s.phase), s.stance_index,
+          s.target_stance, s.com_measured.x(), s.com_measured.y(), s.com_measured.z(),
+          s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), world.q()(2), palm.x(), palm.y(),
+          palm.z(), s.failure.c_str());
+    }
     if (world.q()(2) < z0 - 0.35) r.fell = true;
     if (s.plan != nullptr) {
       const double e = (s.com_measured - s.com_plan).norm();
@@ -122,9 +133,12 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
 
 }  // namespace
 
-// DISABLED until the closed loop gets through the first hand placement (see requests.md,
-// 2026-12-13: fall check over the mean support height, swing orientation stepped to the
-// target's, collapse at the end of the walk). Run with --gtest_also_run_disabled_tests.
+// DISABLED until the closed loop gets through the first hand placement. State 2026-12-13
+// 07:45: the robot stays up through the hand swing (CoM RMS 1.8 mm; slerped palm orientation,
+// rise/across/descent onto the plank, windowed CoM reference), the palm comes down to 0.92 m
+// over the 0.90 m plank top at the end of the swing, then drifts up while the approach target
+// keeps descending: "contact 'left_hand' of stance 11 not made within 1 s" at 7.82 s. Run with
+// --gtest_also_run_disabled_tests (CL_DEBUG=1 prints the palm every 0.1 s).
 TEST(ClosedLoopCorniche, DISABLED_MistralCrossesTheRidgeWithTheHandOnThePlank) {
   const auto robot = cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml");
   const char* file = std::getenv("CORNICHE_SCENE");  // a variant (e.g. for JVRC-1) if set

@@ -1,5 +1,7 @@
 corniche_add_test(NAME preview_controller_test SOURCES controller_test.cpp LIBS corniche_preview
                   LABELS unit TIMEOUT 120)
+corniche_add_test(NAME preview_reference_test SOURCES reference_test.cpp LIBS corniche_preview
+                  LABELS unit TIMEOUT 60)
 corniche_add_test(NAME preview_flywheel_test SOURCES flywheel_test.cpp LIBS corniche_preview
                   LABELS unit TIMEOUT 60)
 if(TARGET corniche_qp_reference)

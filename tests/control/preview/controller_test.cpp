@@ -275,6 +275,8 @@ TEST(PreviewController, LadderPlansBetterWithTheClimbingDirectionOffTheAxis) {
   const stance::StanceSequence seq = testing::timed(testing::ladder_stances(1));
   ScheduleOptions gravity_frame, ladder_frame;
   ladder_frame.preferred_axis = Eigen::Vector3d::UnitX();
+  // Both under the paper's single constant-speed reference (the comparison is about w3).
+  gravity_frame.reference_window = ladder_frame.reference_window = 0.0;
   const Schedule sg = make_schedule(seq, kMass, {0, 0, -9.81}, {}, gravity_frame);
   const Schedule sl = make_schedule(seq, kMass, {0, 0, -9.81}, {}, ladder_frame);
   Settings set;
