@@ -60,7 +60,8 @@ struct MachineSettings {
   double approach_speed = 0.05;    ///< m/s: downward approach after the swing until contact
   double contact_force = 20.0;     ///< N: measured normal force above which a contact is made
   double fall_height = 0.4;        ///< m: the base below this (over the ground) is a fall
-  double grasp_force = 30.0;       ///< N: normal force each hand presses on a held object
+  double grasp_force = 45.0;  ///< N: normal force each hand presses on a held object (30 let the
+                              ///< 2 kg box slip down the palms on the slope and landing)
   double pickup_reach_time = 1.5;  ///< s to reach the pre-grasp posture
   double grasp_time = 0.5;         ///< s to close the hands
   double lift_height = 0.1;        ///< m to lift the object above its support

@@ -89,8 +89,10 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // The frame a held object is carried in: the supports' midpoint, turned by their mean heading
-// (x axes projected on the ground). With fewer than two supports the previous frame is kept:
-// the object does not move while a foot is in the air.
+// (x axes projected on the ground). On a single support the object comes over that foot
+// (horizontally; the previous frame's height is kept): the CoM of robot + object has to be over
+// the sole, and an object left at the previous midpoint (half a side step away) made the robot
+// lean and crouch 15 cm to reach it across the support foot, and fall.
 Eigen::Isometry3d carry_frame(const stance::Stance& s, const Eigen::Isometry3d& previous) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero(), heading = Eigen::Vector3d::Zero();
   int n = 0;
@@ -100,9 +102,10 @@ Eigen::Isometry3d carry_frame(const stance::Stance& s, const Eigen::Isometry3d& 
     heading += c.pose.linear().col(0);
     ++n;
   }
-  if (n < 2 || heading.head<2>().norm() < 1e-9) return previous;
+  if (n == 0 || heading.head<2>().norm() < 1e-9) return previous;
   Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
   F.translation() = p / n;
+  if (n == 1) F.translation().z() = previous.translation().z();
   F.linear() =
       Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), Eigen::Vector3d::UnitZ()).matrix();
   return F;
@@ -274,7 +277,12 @@ struct Controller::Impl {
     // whole-body QP (not at the first hand contact: one hand does not carry the object).
     for (std::size_t k = 0; k < pickups.size(); ++k)
       pickups[k].time = seq.times[static_cast<std::size_t>(pickup_stances[k])];
-    schedule = preview::make_schedule(seq, model.total_mass, scene.gravity, pickups);
+    // Carrying: keep every stance CoM in the reference path (Section III-C's gross segments):
+    // the weight shifts of the carried side steps (~0.1 m) are within the default tolerance, and
+    // a reference cutting across them pulled the CoM off the support foot.
+    preview::ScheduleOptions sopt;
+    if (!pickups.empty()) sopt.path_tolerance = 0.0;
+    schedule = preview::make_schedule(seq, model.total_mass, scene.gravity, pickups, sopt);
     const std::string why = schedule.check();
     if (!why.empty()) throw std::runtime_error(scene.name + ": preview schedule: " + why);
   }
