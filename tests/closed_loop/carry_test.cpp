@@ -130,11 +130,11 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
 
 }  // namespace
 
-// DISABLED until the windowed CoM reference of control/preview/schedule.cpp is committed: with
-// it the carry completes (45.8 s, box held); with the single constant-speed reference of the
-// whole sequence the CoM reference runs ahead of the slow carried side steps and Mistral falls
-// at ~15 s. Run with --gtest_also_run_disabled_tests (CL_DEBUG=1 prints the run).
-TEST(ClosedLoopCarry, DISABLED_PicksUpTheBoxAndCarriesItOverStepAndSlope) {
+// The paper's Fig. 4 in closed loop (45.8 s simulated, ~30-45 s wall). It needs the windowed
+// CoM reference of the preview schedule: with one constant speed over the whole sequence the
+// reference runs ahead of the slow carried side steps and Mistral falls at ~15 s.
+// CL_DEBUG=1 prints the run.
+TEST(ClosedLoopCarry, PicksUpTheBoxAndCarriesItOverStepAndSlope) {
   const auto s = cs::load_scene(CORNICHE_SOURCE_DIR "/assets/scenes/carry.yaml");
   const CarryRun c = run_carry(s, cw::ControllerConfig{}, 120.0);
   const auto& r = c.r;
