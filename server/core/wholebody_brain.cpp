@@ -74,6 +74,10 @@ void WholebodyBrain::refresh_status() {
   // time (the figure of tests/closed_loop), not the plant's CoM at the end of the step
   status_.has_com_measured = true;
   status_.com_measured = s.com_measured;
+  // Fig. 5: the whole-body finite-difference L̇z against the preview's a-posteriori value
+  status_.has_lz = status_.has_com_plan;
+  status_.lz_dot_wholebody = s.lz_dot_wholebody;
+  status_.lz_dot_preview = s.lz_dot_preview;
   // a new plan is published when its window start or cost changes (the controller refills
   // one PreviewPlan in place at every replan)
   if (plan != nullptr && plan->valid && !plan->times.empty()) {
@@ -135,9 +139,8 @@ Reply WholebodyBrain::apply(const Command& c, std::uint64_t step, const PlantSta
     // every stance from the first one the edit changes (a moved contact moves in all the
     // stances that hold it) goes to the controller, which plans the result with its preview
     const int first = r.first_changed >= 0 ? r.first_changed : r.index;
-    const std::vector<scene::Stance> tail(r.stances.begin() + std::min<std::ptrdiff_t>(
-                                                                  first, r.stances.size()),
-                                          r.stances.end());
+    const std::vector<scene::Stance> tail(
+        r.stances.begin() + std::min<std::ptrdiff_t>(first, r.stances.size()), r.stances.end());
     fill_measured(measured);  // the state after the last step (update refills it anyway)
     const wholebody::CommandReply w = controller_.replace_future_stances(first, tail, measured_);
     if (!w.accepted) {

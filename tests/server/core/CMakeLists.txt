@@ -16,7 +16,7 @@ if(TARGET corniche-server)
   add_test(NAME server_core_until_done_flat
     COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
             -DSCENE=assets/scenes/flat.yaml -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/flat_report.json
-            -DDOMAIN=76 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -DLZ_CSV=${CMAKE_CURRENT_BINARY_DIR}/flat_lz.csv -DDOMAIN=76 -DWORKDIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
   set_tests_properties(server_core_until_done_flat PROPERTIES
     LABELS "server;closed_loop" TIMEOUT 300

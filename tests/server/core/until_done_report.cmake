@@ -1,15 +1,23 @@
 # Runs `corniche-server --scene SCENE --clock fast --until-done --report REPORT --http 0` (its own
 # DDS domain and instance) and checks its exit status and the acceptance fields of the report.
-# Usage: cmake -DSERVER=.. -DSCENE=.. -DREPORT=.. -DDOMAIN=.. -DWORKDIR=.. -P until_done_report.cmake
+# Usage: cmake -DSERVER=.. -DSCENE=.. -DREPORT=.. -DDOMAIN=.. -DWORKDIR=.. [-DLZ_CSV=..]
+#        -P until_done_report.cmake
+# With LZ_CSV, the run also writes the Fig. 5 CSV (--lz-csv) and its rows are checked against the
+# report: one row per physics step while a plan exists, up to the report's simulated time.
 foreach(v SERVER SCENE REPORT DOMAIN WORKDIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "until_done_report.cmake: -D${v}=... is required")
   endif()
 endforeach()
 file(REMOVE "${REPORT}")  # a stale report must not pass
+set(extra "")
+if(DEFINED LZ_CSV)
+  file(REMOVE "${LZ_CSV}")
+  set(extra --lz-csv "${LZ_CSV}")
+endif()
 execute_process(
   COMMAND "${SERVER}" --scene "${SCENE}" --clock fast --until-done --report "${REPORT}" --http 0
-          --domain "${DOMAIN}" --instance "until_done${DOMAIN}"
+          --domain "${DOMAIN}" --instance "until_done${DOMAIN}" ${extra}
   WORKING_DIRECTORY "${WORKDIR}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -46,6 +54,28 @@ foreach(key sim_time_s wbc_ms_median wbc_ms_p99 preview_ms_median realtime_facto
     string(APPEND failures "${key} is ${value}, expected > 0\n")
   endif()
 endforeach()
+if(DEFINED LZ_CSV)
+  file(STRINGS "${LZ_CSV}" rows)
+  list(LENGTH rows n)
+  list(GET rows 0 header)
+  if(NOT header STREQUAL "t,lz_dot_wholebody,lz_dot_preview,stance,held")
+    string(APPEND failures "${LZ_CSV}: header is '${header}'\n")
+  endif()
+  math(EXPR data_rows "${n} - 1")
+  list(GET rows -1 last)
+  string(REPLACE "," ";" last "${last}")
+  list(GET last 0 t_last)
+  # every 1 ms step from the first plan (at most one preview period, 0.1 s, in) to the last step
+  string(JSON ticks GET "${json}" ticks)
+  math(EXPR min_rows "${ticks} - 100")
+  if(data_rows LESS min_rows)
+    string(APPEND failures "${LZ_CSV}: ${data_rows} rows for ${ticks} steps\n")
+  endif()
+  string(REGEX REPLACE "^0*([0-9]*)\\.([0-9][0-9][0-9])$" "\\1\\2" last_step "${t_last}")
+  if(NOT last_step EQUAL ticks)
+    string(APPEND failures "${LZ_CSV}: last row at t ${t_last} s, the run had ${ticks} steps\n")
+  endif()
+endif()
 if(failures)
   message(FATAL_ERROR "report ${REPORT}:\n${failures}")
 endif()
