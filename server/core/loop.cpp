@@ -28,21 +28,25 @@ void fnv_pose(std::uint64_t& h, const scene::Pose& p) {
   fnv(h, p.orientation.coeffs().data(), 4 * sizeof(double));
 }
 
-// Friction cone of a contact measured on a terrain element: |f_t| <= mu f_n along the
-// element's surface normal (its local z), with a small slack for the simulator's own solver.
-bool outside_cone(const scene::Scene& s, const ContactWrench& w) {
-  const scene::Terrain* t = s.find_terrain(w.environment_surface);
+// Friction cone of a loaded contact: |f_t| <= mu f_n about the robot surface's normal (its
+// contact frame's z, from the environment into the robot: a terrain's surface normal, or the
+// side of a box a palm squeezes), mu that of the terrain element or object, with a small slack
+// for the simulator's solver. Touches under kLoadedContact N (a sole landing or lifting) are not
+// samples, as in the closed-loop tests (tests/closed_loop/run_scene.hpp).
+constexpr double kLoadedContact = 20.0;
+
+/// -1: not a loaded contact sample; 0: inside its cone; 1: outside.
+int outside_cone(const scene::Scene& s, const ContactWrench& w) {
   double mu = 1.0;
-  Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
-  if (t != nullptr) {
+  if (const scene::Terrain* t = s.find_terrain(w.environment_surface); t != nullptr)
     mu = t->friction;
-    n = t->pose.orientation * Eigen::Vector3d::UnitZ();
-  } else if (const scene::Object* o = s.find_object(w.environment_surface)) {
+  else if (const scene::Object* o = s.find_object(w.environment_surface); o != nullptr)
     mu = o->friction;
-  }
+  const Eigen::Vector3d n = w.pose.orientation * Eigen::Vector3d::UnitZ();
   const double fn = w.force.dot(n);
+  if (fn < kLoadedContact) return -1;
   const double ft = (w.force - fn * n).norm();
-  return ft > mu * std::max(fn, 0.0) * 1.01 + 1e-3;
+  return ft > mu * fn * 1.01 + 1e-3 ? 1 : 0;
 }
 
 }  // namespace
@@ -230,8 +234,10 @@ struct Loop::Impl {
       ++com_samples;
     }
     for (const ContactWrench& w : state.contacts) {
+      const int outside = outside_cone(*world.scene, w);
+      if (outside < 0) continue;
       ++contact_steps;
-      if (outside_cone(*world.scene, w)) ++cone_violations;
+      cone_violations += outside;
     }
   }
 

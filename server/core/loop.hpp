@@ -46,7 +46,7 @@ struct RunResult {
   double wall_s = 0.0;
   double realtime_factor = 0.0;           ///< ticks * dt / wall time
   double com_rms_m = 0.0;                 ///< RMS of measured minus planned CoM (0 without a plan)
-  double friction_violation_ratio = 0.0;  ///< contact-steps outside the friction cone
+  double friction_violation_ratio = 0.0;  ///< loaded contact-steps outside the friction cone
   BrainTimings timings;
   std::string state_hash;  ///< hash of the final state (16 hex digits)
   std::string stop_reason;

@@ -45,13 +45,12 @@ if(TARGET corniche-server)
     COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
             -DSCENE=assets/scenes/carry.yaml
             -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/carry_report.json
-            -DDOMAIN=78 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -DLZ_CSV=${CMAKE_CURRENT_BINARY_DIR}/carry_lz.csv -DDOMAIN=78
+            -DWORKDIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
-  # DISABLED until the report's friction check takes the normal of object contacts from the palm
-  # (loop.cpp outside_cone uses world z: ratio 0.55 while the box is squeezed). The run itself
-  # completes: no fall, com_rms 0.0125 m (the gtest closed loop measures 0.74 % friction).
+  # the run also writes the Fig. 5 CSV (L̇z whole-body vs preview) to carry_lz.csv
   set_tests_properties(server_core_until_done_carry PROPERTIES
-    LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
+    LABELS "server;closed_loop" TIMEOUT 600
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
 
