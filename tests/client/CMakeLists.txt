@@ -40,10 +40,10 @@ if(TARGET corniche-server)
   set_tests_properties(client_scenario_walk_flat_moved_stance
     client_scenario_walk_flat_insert_delete PROPERTIES
     LABELS "client;dds;scenario;closed_loop" TIMEOUT 600)
-  # DISABLED: `carry` does not complete (the posture generator fails on its stance 5).
+  # a pickup on command in `carry` (an unknown object refused, the box picked, held, released)
   add_test(NAME client_scenario_carry_pickup
     COMMAND ${_dir}/run_scenario.sh ${_bin} 75 ${_dir}/scenarios/carry_pickup.yaml
             --scene carry --clock fast --controller wholebody)
   set_tests_properties(client_scenario_carry_pickup
-    PROPERTIES LABELS "client;dds;scenario;closed_loop" TIMEOUT 1200 DISABLED TRUE)
+    PROPERTIES LABELS "client;dds;scenario;closed_loop" TIMEOUT 1200)
 endif()

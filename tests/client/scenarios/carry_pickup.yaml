@@ -1,5 +1,6 @@
-# A pickup on command in `carry`: a pickup of an object out of reach is refused, the pickup of
-# the box in front of the robot is accepted, the box is picked and held, then released.
+# A pickup on command in `carry`: a pickup of an unknown object is refused, the pickup of the
+# box in front of the robot is accepted, the box is picked and held, then released (an object
+# out of reach is refused in tests/closed_loop/carry_test.cpp).
 name: pickup on command in carry
 timeout: 900
 steps:
