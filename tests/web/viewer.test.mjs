@@ -40,7 +40,7 @@ async function startServer() {
   if (args['corniche-server']) {
     cmd = args['corniche-server'];
     // The whole-body controller on `carry`, on the stepped clock: nothing moves until the page
-    // asks (the scene's sequence grasps the box 1.2 s in, so the pickup is pressed before).
+    // asks (the scene's sequence grasps the box 3.4 s in, so the pickup is pressed before).
     argv = ['--scene', 'carry', '--controller', 'wholebody', '--clock', 'stepped',
       '--http', String(port), '--bind', '127.0.0.1', '--domain', String(100 + (process.pid % 100))];
   } else {
@@ -106,7 +106,7 @@ try {
   if (!shown.includes('accepted')) fail(`reply not shown: ${shown}`);
   let plotsBefore = null;
   if (realServer) {
-    // Run 6 s of simulation with the step button (the scene's sequence grasps the box at 1.2 s);
+    // Run 6 s of simulation with the step button (the scene's sequence grasps the box at 3.4 s);
     // the frames and plots below must have followed that motion.
     plotsBefore = await page.evaluate(() => window.corniche.stats.plotUpdates || 0);
     await page.evaluate(() => { window.corniche.stats.lastReply = null; });
@@ -115,15 +115,15 @@ try {
     await waitFor(page, () => window.corniche.stats.lastReply !== null, null, 'a reply to step', 30000);
     const stepped = await page.evaluate(() => window.corniche.stats.lastReply);
     if (!stepped.accepted) fail(`step rejected: ${stepped.code} ${stepped.message}`);
-    // The page shows what the server holds (the grasp itself is the controller's business, tested
-    // by the carry scenarios; here it is only logged).
+    // The page shows what the server holds: the box, grasped at 3.4 s by the scene's sequence.
     await waitFor(page, () => {
       const st = document.getElementById('simstatus').textContent;
       const t = Number((/t = ([0-9.]+) s/.exec(st) || [])[1]);
       return st.includes('paused') && t >= 5.9;
     }, null, 'the 6000 steps run', 120000);
-    console.log('after the steps:', await page.textContent('#simstatus'), '|',
-      (await page.textContent('#held')) || 'holding nothing');
+    const held = (await page.textContent('#held')) || 'holding nothing';
+    console.log('after the steps:', await page.textContent('#simstatus'), '|', held);
+    if (!held.includes('holding box')) fail(`after 6 s the page shows '${held}', not the box held`);
   }
 
   // A non-blank frame: at least two frames shown, and the image is not a single colour.
