@@ -32,9 +32,8 @@ if(TARGET corniche-server)
             -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/corniche_report.json
             -DDOMAIN=77 -DWORKDIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
-  # DISABLED until the controller gets through the first hand placement (requests.md, 07:20)
   set_tests_properties(server_core_until_done_corniche PROPERTIES
-    LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
+    LABELS "server;closed_loop" TIMEOUT 600
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
 
