@@ -73,6 +73,20 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
           s.target_stance, s.com_measured.x(), s.com_measured.y(), s.com_measured.z(),
           s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), world.q()(2), palm.x(), palm.y(),
           palm.z(), s.failure.c_str());
+      if (std::getenv("CL_DEBUG_LINKS") != nullptr) {
+        // The left arm's links and both soles (a forearm on the plank, a sole sliding).
+        for (std::size_t f = 0; f < robot.model.frames.size(); ++f) {
+          const std::string& fn = robot.model.frames[f].name;
+          const bool arm = fn.rfind("l_", 0) == 0 && fn.find("hip") == std::string::npos &&
+                           fn.find("thigh") == std::string::npos &&
+                           fn.find("shin") == std::string::npos &&
+                           fn.find("knee") == std::string::npos &&
+                           fn.find("ankle") == std::string::npos && fn != "l_foot";
+          if (!arm && fn != "l_sole" && fn != "r_sole") continue;
+          const Eigen::Vector3d p = d.X_world_frame[f].p;
+          std::printf("   %s %.3f %.3f %.3f\n", fn.c_str(), p.x(), p.y(), p.z());
+        }
+      }
     }
     if (world.q()(2) < z0 - 0.35) r.fell = true;
     if (s.plan != nullptr) {
@@ -133,12 +147,12 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
 
 }  // namespace
 
-// DISABLED until the closed loop gets through the first hand placement. State 2026-12-13
-// 07:45: the robot stays up through the hand swing (CoM RMS 1.8 mm; slerped palm orientation,
-// rise/across/descent onto the plank, windowed CoM reference), the palm comes down to 0.92 m
-// over the 0.90 m plank top at the end of the swing, then drifts up while the approach target
-// keeps descending: "contact 'left_hand' of stance 11 not made within 1 s" at 7.82 s. Run with
-// --gtest_also_run_disabled_tests (CL_DEBUG=1 prints the palm every 0.1 s).
+// DISABLED: the soles do not end where the last stance puts them. State 2026-12-13 08:10: the
+// robot crosses (completed at 74.1 s, CoM RMS 0.9 mm, friction 0.74 %, palm loaded 15.3 s with
+// the feet on the ridge), but after the hand leaves the plank both soles slide (the right one
+// lands at (3.047, -0.084), then drifts to (3.01, -0.05) during the last single supports): the
+// right sole ends 5-6 cm from (3.05, -0.09). Run with --gtest_also_run_disabled_tests
+// (CL_DEBUG=1 prints the palm every 0.1 s, CL_DEBUG_LINKS=1 also the arm links and soles).
 TEST(ClosedLoopCorniche, DISABLED_MistralCrossesTheRidgeWithTheHandOnThePlank) {
   const auto robot = cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml");
   const char* file = std::getenv("CORNICHE_SCENE");  // a variant (e.g. for JVRC-1) if set
@@ -161,6 +175,7 @@ TEST(ClosedLoopCorniche, DISABLED_MistralCrossesTheRidgeWithTheHandOnThePlank) {
   const auto& last = scene.stances.back();
   for (const auto& c : last.contacts) {
     const Eigen::Vector3d& p = c.robot_surface == "left_foot" ? run.final_left : run.final_right;
-    EXPECT_LT((p.head<2>() - c.pose.position.head<2>()).norm(), 0.03) << c.robot_surface;
+    EXPECT_LT((p.head<2>() - c.pose.position.head<2>()).norm(), 0.03)
+        << c.robot_surface << " at " << p.transpose();
   }
 }
