@@ -744,6 +744,10 @@ const ControllerConfig& Controller::config() const {
   return impl_->config;
 }
 
+const std::vector<scene::Stance>& Controller::stances() const {
+  return impl_->scene_stances;
+}
+
 CommandReply Controller::replace_future_stances(int first, const std::vector<scene::Stance>& tail,
                                                 const MeasuredState& measured) {
   Impl& s = *impl_;

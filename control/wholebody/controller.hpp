@@ -187,6 +187,9 @@ class Controller {
 
   /// The configuration in force.
   const ControllerConfig& config() const;
+  /// The stance sequence in force, in the scene's form (changed by edits, commanded pickups and
+  /// releases); valid until the next command.
+  const std::vector<scene::Stance>& stances() const;
 
  private:
   struct Impl;

@@ -161,6 +161,7 @@ Reply WholebodyBrain::apply(const Command& c, std::uint64_t step, const PlantSta
       return reject(c, reach ? ReplyCode::OutOfReach : ReplyCode::WrongState, "object",
                     "pickup of '" + c.object + "' refused: " + w.reason);
     }
+    refresh_stances();  // the pickup added its reach/grasp/lift stances
     return accept(c, step);
   }
   if (c.kind == CommandKind::Release) {
@@ -174,10 +175,18 @@ Reply WholebodyBrain::apply(const Command& c, std::uint64_t step, const PlantSta
     if (!w.accepted) {
       return reject(c, ReplyCode::WrongState, "object", "release refused: " + w.reason);
     }
+    refresh_stances();  // the release added its put-down stances
     return accept(c, step);
   }
   return reject(c, ReplyCode::InvalidArgument, "kind",
                 std::string("the brain does not handle '") + to_string(c.kind) + "'");
+}
+
+void WholebodyBrain::refresh_stances() {
+  // what DDS, the viewer and later stance edits see is the controller's sequence
+  stances_ = controller_.stances();
+  ++revision_;
+  refresh_view(true);
 }
 
 BrainTimings WholebodyBrain::timings() const {

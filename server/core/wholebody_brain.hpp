@@ -30,6 +30,7 @@ class WholebodyBrain final : public Brain {
   void fill_measured(const PlantState& p);
   void refresh_status();
   void refresh_view(bool force);
+  void refresh_stances();
 
   const model::RobotDescription& robot_;
   std::shared_ptr<const scene::Scene> scene_;

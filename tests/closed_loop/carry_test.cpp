@@ -205,8 +205,15 @@ TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
       EXPECT_NE(far.reason.find("out of reach"), std::string::npos) << far.reason;
       EXPECT_FALSE(c.pickup("unicorn").accepted);
       EXPECT_FALSE(c.release("box").accepted);  // nothing held yet
+      const std::size_t before = c.stances().size();
       const cw::CommandReply r = c.pickup("box");
       ASSERT_TRUE(r.accepted) << r.reason;
+      // the sequence in force (what DDS and the viewer show) holds the added stances, the last
+      // ones with both hands on the box
+      ASSERT_GT(c.stances().size(), before);
+      int on_box = 0;
+      for (const auto& ct : c.stances().back().contacts) on_box += ct.environment_surface == "box";
+      EXPECT_EQ(on_box, 2);
       EXPECT_FALSE(c.release("box").accepted);  // not held yet: the pickup is under way
     }
     const auto& cmd = c.update(m, world.time());
