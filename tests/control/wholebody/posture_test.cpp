@@ -257,8 +257,9 @@ void expect_corniche_postures(const cm::RobotDescription& robot) {
   Eigen::VectorXd q = robot.q_half_sitting;
   q.head<3>() = scene.robot.base.position;
   int with_hand = 0, hand_and_one_foot_on_ridge = 0;
-  // Up to the second hand move on the ridge: every kind of stance of the crossing appears.
-  const std::size_t n = std::min<std::size_t>(st.size(), 26);
+  // Up to the first hand moves on the ridge (0.13 m shuffle steps, generate.py): every kind of
+  // stance of the crossing appears.
+  const std::size_t n = std::min<std::size_t>(st.size(), 44);
   for (std::size_t i = 0; i < n; ++i) {
     std::vector<cw::PostureContact> pc;
     bool hand = false;
