@@ -59,8 +59,6 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
     if (robot.contacts[i].name == "right_hand") rh = robot.contacts[i].frame_id;
   }
   cm::Data d(robot.model);
-  double sq = 0.0;
-  long n = 0;
   const double z0 = world.q()(2);
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
@@ -82,22 +80,7 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
           s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), box.x(), box.y(), box.z(),
           s.holding_object, s.failure.c_str());
     if (world.q()(2) < z0 - 0.35 + 0.0) r.fell = world.q()(2) < 0.4;
-    if (s.plan != nullptr) {
-      const double e = (s.com_measured - s.com_plan).norm();
-      sq += e * e;
-      r.com_max = std::max(r.com_max, e);
-      ++n;
-    }
-    const auto& contacts = world.contacts();
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-      if (!contacts[i].in_contact || contacts[i].wrench(2) < 20.0) continue;
-      const auto& surf = robot.contacts[i];
-      Eigen::Matrix2Xd v(2, surf.vertices.size());
-      for (std::size_t k = 0; k < surf.vertices.size(); ++k) v.col(k) = surf.vertices[k].head<2>();
-      ++r.contact_samples;
-      if (!cw::wrench_in_contact_cone(contacts[i].wrench, v, surf.friction, 1e-3))
-        ++r.friction_violations;
-    }
+    cl::account_step(world, robot, s, r);
     if (s.holding_object >= 0) {
       if (out.picked_at_stance < 0) out.picked_at_stance = s.stance_index;
       out.held_time += world.options().dt;
@@ -122,7 +105,7 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
   }
   if (lz != nullptr) std::fclose(lz);
   r.sim_time = world.time();
-  r.com_rms = n > 0 ? std::sqrt(sq / n) : 0.0;
+  r.com_rms = cl::com_rms(r);
   r.final_stance = c.snapshot().stance_index;
   out.box_final_z = world.objects()[0].pose.translation().z();
   return out;

@@ -48,8 +48,6 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
   for (const auto& t : scene.terrain)
     if (t.name == "ridge") ridge = &t;
   cm::Data d(robot.model);
-  double sq = 0.0;
-  long n = 0;
   const double z0 = world.q()(2);
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
@@ -89,22 +87,8 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
       }
     }
     if (world.q()(2) < z0 - 0.35) r.fell = true;
-    if (s.plan != nullptr) {
-      const double e = (s.com_measured - s.com_plan).norm();
-      sq += e * e;
-      r.com_max = std::max(r.com_max, e);
-      ++n;
-    }
+    cl::account_step(world, robot, s, r);
     const auto& contacts = world.contacts();
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-      if (!contacts[i].in_contact || contacts[i].wrench(2) < 20.0) continue;
-      const auto& surf = robot.contacts[i];
-      Eigen::Matrix2Xd v(2, surf.vertices.size());
-      for (std::size_t k = 0; k < surf.vertices.size(); ++k) v.col(k) = surf.vertices[k].head<2>();
-      ++r.contact_samples;
-      if (!cw::wrench_in_contact_cone(contacts[i].wrench, v, surf.friction, 1e-3))
-        ++r.friction_violations;
-    }
     // The palm on the plank while the soles in contact are all over the ridge (by FK of the
     // simulated configuration, against the ridge box's extent).
     const auto& hand = contacts[static_cast<std::size_t>(lh)];
@@ -136,7 +120,7 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
     }
   }
   r.sim_time = world.time();
-  r.com_rms = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
+  r.com_rms = cl::com_rms(r);
   r.final_stance = c.snapshot().stance_index;
   cm::forwardKinematics(robot.model, d, world.q());
   cm::updateFramePlacements(robot.model, d);

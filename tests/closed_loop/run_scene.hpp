@@ -28,7 +28,36 @@ struct RunResult {
   }
   int final_stance = 0;
   double min_base_height = 1e9;
+  double com_sq = 0.0;  ///< Σ CoM error² over the samples with a plan (com_rms = √(com_sq / n))
+  long com_samples = 0;  ///< samples with a plan
 };
+
+/// Adds one physics step to the acceptance figures: the measured CoM against the plan, and the
+/// friction-cone / CoP check of every loaded surface (≥ 20 N) from the simulator's wrenches.
+inline void account_step(const sim::World& world, const model::RobotDescription& robot,
+                         const wholebody::Snapshot& s, RunResult& r) {
+  if (s.plan != nullptr) {
+    const double e = (s.com_measured - s.com_plan).norm();
+    r.com_sq += e * e;
+    r.com_max = std::max(r.com_max, e);
+    ++r.com_samples;
+  }
+  const auto& cs = world.contacts();
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    if (!cs[i].in_contact || cs[i].wrench(2) < 20.0) continue;
+    const auto& surf = robot.contacts[i];
+    Eigen::Matrix2Xd v(2, surf.vertices.size());
+    for (std::size_t k = 0; k < surf.vertices.size(); ++k) v.col(k) = surf.vertices[k].head<2>();
+    ++r.contact_samples;
+    if (!wholebody::wrench_in_contact_cone(cs[i].wrench, v, surf.friction, 1e-3))
+      ++r.friction_violations;
+  }
+}
+
+/// The CoM RMS of the steps accounted so far.
+inline double com_rms(const RunResult& r) {
+  return r.com_samples > 0 ? std::sqrt(r.com_sq / static_cast<double>(r.com_samples)) : 0.0;
+}
 
 inline void measure(const sim::World& w, const model::RobotDescription& robot,
                     wholebody::MeasuredState& m) {
@@ -64,8 +93,6 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
                   c.snapshot().sequence->times[i], st.com.x(), st.com.y(), st.com.z(),
                   st.contacts.size());
     }
-  double sq = 0.0;
-  long n = 0;
   const double z0 = world.q()(2);
   while (world.time() < max_time) {
     measure(world, robot, m);
@@ -83,23 +110,7 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
           s.failure.c_str());
     r.min_base_height = std::min(r.min_base_height, world.q()(2));
     if (world.q()(2) < z0 - 0.35) r.fell = true;
-    if (s.plan != nullptr) {
-      const double e = (s.com_measured - s.com_plan).norm();
-      sq += e * e;
-      r.com_max = std::max(r.com_max, e);
-      ++n;
-    }
-    // Friction-cone / CoP check of every surface in contact (measured wrenches).
-    const auto& cs = world.contacts();
-    for (std::size_t i = 0; i < cs.size(); ++i) {
-      if (!cs[i].in_contact || cs[i].wrench(2) < 20.0) continue;
-      const auto& surf = robot.contacts[i];
-      Eigen::Matrix2Xd v(2, surf.vertices.size());
-      for (std::size_t k = 0; k < surf.vertices.size(); ++k) v.col(k) = surf.vertices[k].head<2>();
-      ++r.contact_samples;
-      if (!wholebody::wrench_in_contact_cone(cs[i].wrench, v, surf.friction, 1e-3))
-        ++r.friction_violations;
-    }
+    account_step(world, robot, s, r);
     if (s.status == wholebody::Status::Completed) {
       r.completed = true;
       break;
@@ -111,7 +122,7 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
     }
   }
   r.sim_time = world.time();
-  r.com_rms = n > 0 ? std::sqrt(sq / n) : 0.0;
+  r.com_rms = com_rms(r);
   r.final_stance = c.snapshot().stance_index;
   return r;
 }
