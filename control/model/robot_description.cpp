@@ -108,7 +108,7 @@ RobotDescription loadRobotDescription(const std::string& yaml_path,
   r.onlyKeys(
       root, "",
       {"name", "urdf", "package_dirs", "frames", "locked_joints", "contacts", "end_effectors",
-       "half_sitting", "gains", "torque_limits", "velocity_limits", "rotor_inertia"});
+       "half_sitting", "gains", "torque_limits", "velocity_limits", "rotor_inertia", "collisions"});
   const fs::path base = fs::path(abs).parent_path();
 
   RobotDescription d;
@@ -255,6 +255,43 @@ RobotDescription loadRobotDescription(const std::string& yaml_path,
       const std::string name = kv.first.as<std::string>();
       checkJoint("gains.joints", name);
       d.gains[m.jointId(name)] = readGains(kv.second, "gains.joints." + name);
+    }
+  }
+
+  // Collision pairs: URDF links that carry at least one primitive collision geometry.
+  if (const auto col = root["collisions"]) {
+    if (!col.IsMap()) r.fail("collisions", "expected a map with 'self' and/or 'environment'");
+    r.onlyKeys(col, "collisions", {"self", "environment"});
+    auto checkLink = [&](const YAML::Node& n, const std::string& key) {
+      const std::string link = r.string(n, key);
+      const int f = m.frameId(link);
+      if (f < 0 || m.frames[static_cast<std::size_t>(f)].type == Frame::Type::Extra)
+        r.fail(key, "unknown link '" + link + "'");
+      bool primitive = false;
+      for (const Body& b : m.bodies)
+        for (const Geometry& g : b.collisions)
+          primitive = primitive || (g.link == link && g.type != Geometry::Type::Mesh);
+      if (!primitive)
+        r.fail(key, "link '" + link + "' has no box/cylinder/sphere collision geometry");
+      return link;
+    };
+    if (const auto self = col["self"]) {
+      if (!self.IsSequence()) r.fail("collisions.self", "expected a list of {a: link, b: link}");
+      for (size_t i = 0; i < self.size(); ++i) {
+        const std::string key = "collisions.self[" + std::to_string(i) + "]";
+        if (!self[i].IsMap()) r.fail(key, "expected {a: link, b: link}");
+        r.onlyKeys(self[i], key, {"a", "b"});
+        SelfCollisionPair p{checkLink(self[i]["a"], key + ".a"),
+                            checkLink(self[i]["b"], key + ".b")};
+        if (p.a == p.b) r.fail(key, "a link cannot collide with itself");
+        d.collisions.self.push_back(p);
+      }
+    }
+    if (const auto env = col["environment"]) {
+      if (!env.IsSequence()) r.fail("collisions.environment", "expected a list of links");
+      for (size_t i = 0; i < env.size(); ++i)
+        d.collisions.environment.push_back(
+            checkLink(env[i], "collisions.environment[" + std::to_string(i) + "]"));
     }
   }
   return d;

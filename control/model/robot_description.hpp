@@ -24,6 +24,9 @@
 //   torque_limits: {joint: N m}           # optional effort-limit overrides
 //   velocity_limits: {joint: rad/s}       # optional
 //   rotor_inertia: {joint: kg m^2}        # optional armature added to the mass matrix
+//   collisions:                           # optional, pairs watched by the collision dampers
+//     self: [{a: link, b: link}, ...]     # URDF links with primitive collision geometry
+//     environment: [link, ...]            # links kept off every scene surface they do not touch
 // Errors are RobotDescriptionError "file: key 'a.b.c': reason".
 #pragma once
 
@@ -57,6 +60,17 @@ struct JointGains {
   double kd = 0.0;  ///< N m s / rad
 };
 
+/// A pair of robot links kept apart by the collision dampers (URDF link names).
+struct SelfCollisionPair {
+  std::string a, b;
+};
+
+/// The `collisions:` section: which link pairs, and which links against the environment.
+struct CollisionSpec {
+  std::vector<SelfCollisionPair> self;   ///< link pairs (each link has collision primitives)
+  std::vector<std::string> environment;  ///< links kept off unplanned scene surfaces
+};
+
 /// Options of loadRobotDescription().
 struct DescriptionOptions {
   bool apply_rotor_inertia = true;  ///< false: ignore rotor_inertia (e.g. to compare with Bullet)
@@ -75,6 +89,7 @@ struct RobotDescription {
   Eigen::VectorXd q_half_sitting;                    ///< (nq) half-sitting configuration
   std::vector<JointGains> gains;                     ///< (nj) PD gains in joint (v) order
   Eigen::VectorXd rotor_inertia;  ///< (nj) as given (0 when unset), even if not applied
+  CollisionSpec collisions;       ///< collision-damper pairs (empty when the section is absent)
 
   /// The contact surface called `name`, or nullptr.
   const ContactSurface* contact(const std::string& name) const;

@@ -1,7 +1,9 @@
 # The whole-body QP controller, its tasks and constraints, the posture generator, the
 # stance/pickup state machine and the top-level closed-loop controller. Never Bullet here.
 add_library(corniche_wholebody
+  collision.cpp
   controller.cpp
+  convex_distance.cpp
   generators.cpp
   posture.cpp
   stance_machine.cpp
