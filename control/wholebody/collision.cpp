@@ -169,6 +169,7 @@ int CollisionDampers::update(const model::Data& data, const Eigen::Ref<const Eig
   ++updates_;
   rows_ = 0;
   candidates_.clear();
+  if (!enabled_) return 0;
   for (int i = 0; i < static_cast<int>(pairs_.size()); ++i) {
     MonitoredPair& p = pairs_[static_cast<std::size_t>(i)];
     p.checked = p.active = false;

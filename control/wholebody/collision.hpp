@@ -65,6 +65,10 @@ class CollisionDampers {
   /// J() q̈ ≥ lower() realises the damper for a control period `dt` (s). Returns rows().
   int update(const model::Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, double dt);
 
+  /// Switches the dampers off (update() then writes no row) or back on (default on).
+  void set_enabled(bool enabled) { enabled_ = enabled; }
+  bool enabled() const { return enabled_; }
+
   /// Copies the rows of the last update into A (≥ rows() x nv; the q̈_robot columns of the QP's
   /// inequality block) and lower (≥ rows()); returns rows().
   int write(Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> lower) const;
@@ -108,6 +112,7 @@ class CollisionDampers {
   std::vector<int> row_pair_;
   std::vector<std::pair<double, int>> candidates_;
   int rows_ = 0;
+  bool enabled_ = true;
   long updates_ = 0, active_updates_ = 0;
 };
 

@@ -437,6 +437,9 @@ TEST(CollisionDampers, RowsRealiseTheDamperBound) {
   ASSERT_EQ(fast.update(data, v, dt), 1);
   EXPECT_GT(fast.pairs()[0].xi, s.collision_damping);
   EXPECT_NEAR(fast.lower()(0), -fast.distance_bias(data, 0, fast.pairs()[0].last), 1e-9);
+  // Switched off: no row at the same state.
+  fast.set_enabled(false);
+  EXPECT_EQ(fast.update(data, v, dt), 0);
   // Far away (half-sitting): no row, and the bounding spheres skip the narrow phase.
   cm::computeAllTerms(m, data, r.q_half_sitting, Eigen::VectorXd::Zero(m.nv));
   EXPECT_EQ(col.update(data, Eigen::VectorXd::Zero(m.nv), dt), 0);
