@@ -12,3 +12,8 @@ if(TARGET corniche_sim AND TARGET corniche_wholebody)
   corniche_add_test(NAME closed_loop_flat_long_test SOURCES flat_long_test.cpp
     LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
 endif()
+# JVRC-1 (skipped when ../shared/robots/jvrc1 is absent): flat, corniche, carry fitted to its size
+if(TARGET corniche_sim AND TARGET corniche_wholebody)
+  corniche_add_test(NAME closed_loop_jvrc1_test SOURCES jvrc1_test.cpp
+    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
+endif()

@@ -66,3 +66,19 @@ if(TARGET corniche-server)
     LABELS "server;closed_loop" TIMEOUT 300
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
+
+# The same on JVRC-1 (../shared/robots/jvrc1; not registered when it is absent): the scene
+# variants of tests/closed_loop/data name tests/control/model/data/jvrc1.yaml as their robot.
+if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvrc1/urdf/jvrc1.urdf")
+  add_test(NAME server_core_until_done_jvrc1_flat
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=tests/closed_loop/data/jvrc1_flat.yaml
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/jvrc1_flat_report.json
+            -DDOMAIN=66 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  # disabled until server/sim/shapes.cpp keeps the exact hull of the foot meshes (see
+  # tests/closed_loop/jvrc1_test.cpp)
+  set_tests_properties(server_core_until_done_jvrc1_flat PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 300 DISABLED TRUE
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()

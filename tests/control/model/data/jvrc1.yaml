@@ -16,14 +16,25 @@ frames:
   - {name: LeftGripper, parent: l_wrist, xyz: [0.0, -0.0085, -0.095], rpy: [3.14, 0.0, 0.0]}
   - {name: RightGripper, parent: r_wrist, xyz: [0.0, 0.0085, -0.095], rpy: [3.14, 0.0, 0.0]}
 
+# Locked (frozen at 0, merged into their parents) for the closed loop: in the flat walk the
+# whole-body QP swung the chest roll WAIST_R to its +-0.87 rad limits at every step (Mistral has
+# no chest roll) and JVRC-1 fell at 7 s; locked, the walk completes (tests/closed_loop/
+# jvrc1_test.cpp). The neck and the grippers (with their mimic fingers) are not used by any
+# scene: locking them takes 5 more variables out of every whole-body QP.
+locked_joints: {WAIST_R: 0.0, NECK_Y: 0.0, NECK_R: 0.0, NECK_P: 0.0, R_UTHUMB: 0.0, L_UTHUMB: 0.0}
+
 contacts:
+  # The soles are the flat bottom faces of the foot meshes (z = -0.1077 in *_ANKLE_P_S: a
+  # heel pad x -0.061..-0.041 and a toe pad x 0.036..0.137 / 0.106, y +-0.042, the toe cut
+  # on the outer side), 3 mm inset, in the LeftSole/RightSole frames; mc_rtc's 0.20 x 0.08
+  # rectangle ran 8 mm past the heel, where Bullet has no contact.
   - name: left_foot
     frame: LeftSole
-    vertices: [[0.1, 0.04], [-0.1, 0.04], [-0.1, -0.04], [0.1, -0.04]]
+    vertices: [[0.104, -0.038], [0.072, 0.040], [-0.089, 0.040], [-0.089, -0.038]]
     friction: 0.7
   - name: right_foot
     frame: RightSole
-    vertices: [[0.1, 0.04], [-0.1, 0.04], [-0.1, -0.04], [0.1, -0.04]]
+    vertices: [[0.072, -0.038], [0.104, 0.040], [-0.089, 0.040], [-0.089, -0.038]]
     friction: 0.7
   - name: left_hand
     frame: LeftPalm
@@ -70,9 +81,6 @@ half_sitting:
 
 gains:
   default: {kp: 1000.0, kd: 10.0}
-  joints:
-    R_UTHUMB: {kp: 20.0, kd: 0.5}
-    L_UTHUMB: {kp: 20.0, kd: 0.5}
 
 # Reflected rotor inertias from the original JVRC-1 VRML model (kg m^2).
 rotor_inertia:
@@ -90,10 +98,6 @@ rotor_inertia:
   L_ANKLE_P: 0.1337
   WAIST_Y: 0.1221
   WAIST_P: 0.1813
-  WAIST_R: 0.1054
-  NECK_Y: 0.0567
-  NECK_R: 0.0596
-  NECK_P: 0.0596
   R_SHOULDER_P: 0.1210
   R_SHOULDER_R: 0.1210
   R_SHOULDER_Y: 0.1231
