@@ -122,11 +122,13 @@ collisions:
     - {a: l_hand, b: chest}
     - {a: l_hand, b: pelvis}
     - {a: l_hand, b: l_thigh}
+    - {a: l_forearm, b: chest}
     - {a: l_forearm, b: pelvis}
     - {a: l_forearm, b: l_thigh}
     - {a: r_hand, b: chest}
     - {a: r_hand, b: pelvis}
     - {a: r_hand, b: r_thigh}
+    - {a: r_forearm, b: chest}
     - {a: r_forearm, b: pelvis}
     - {a: r_forearm, b: r_thigh}
     - {a: l_hand, b: r_hand}

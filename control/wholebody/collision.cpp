@@ -118,17 +118,19 @@ Eigen::Isometry3d CollisionDampers::placement(const model::Data& data, int shape
   return iso(data.X_world_body[static_cast<std::size_t>(s.body)] * s.X_body_shape);
 }
 
-Distance CollisionDampers::pair_distance(const model::Data& data, int i) const {
+Distance CollisionDampers::pair_distance(const model::Data& data, int i,
+                                         const Eigen::Vector3d* guess) const {
   const MonitoredPair& p = pairs_[static_cast<std::size_t>(i)];
   const ConvexShape& A = shapes_[static_cast<std::size_t>(p.a)].shape;
   const Eigen::Isometry3d Xa = placement(data, p.a);
   if (p.b >= 0)
-    return distance(A, Xa, shapes_[static_cast<std::size_t>(p.b)].shape, placement(data, p.b));
+    return distance(A, Xa, shapes_[static_cast<std::size_t>(p.b)].shape, placement(data, p.b),
+                    guess);
   const scene::Terrain& t = terrain_[static_cast<std::size_t>(p.terrain)];
   if (t.kind == scene::TerrainKind::Plane)
     return distance_to_halfspace(A, Xa, t.pose.position,
                                  t.pose.orientation * Eigen::Vector3d::UnitZ());
-  return distance(A, Xa, ConvexShape::box(t.size), t.pose.isometry());
+  return distance(A, Xa, ConvexShape::box(t.size), t.pose.isometry(), guess);
 }
 
 void CollisionDampers::distance_jacobian(const model::Data& data, int i, const Distance& d,
@@ -172,7 +174,7 @@ int CollisionDampers::update(const model::Data& data, const Eigen::Ref<const Eig
   if (!enabled_) return 0;
   for (int i = 0; i < static_cast<int>(pairs_.size()); ++i) {
     MonitoredPair& p = pairs_[static_cast<std::size_t>(i)];
-    p.checked = p.active = false;
+    p.active = false;
     // Broad phase on bounding spheres.
     const LinkShape& A = shapes_[static_cast<std::size_t>(p.a)];
     const Eigen::Vector3d ca =
@@ -192,9 +194,13 @@ int CollisionDampers::update(const model::Data& data, const Eigen::Ref<const Eig
     }
     if (gap >= s.collision_interval) {
       p.xi = -1.0;
+      p.checked = false;
       continue;
     }
-    p.last = pair_distance(data, i);
+    // Warm start from the last normal while the pair stays within the broad phase.
+    const bool warm = p.checked && p.last.valid;
+    const Eigen::Vector3d guess = p.last.normal;
+    p.last = pair_distance(data, i, warm ? &guess : nullptr);
     p.checked = true;
     if (!p.last.valid || p.last.distance >= s.collision_interval) {
       // Deep penetration has no normal to push along; it is counted, not constrained.

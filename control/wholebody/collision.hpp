@@ -85,8 +85,10 @@ class CollisionDampers {
   long updates() const { return updates_; }                ///< update() calls
   long active_updates() const { return active_updates_; }  ///< updates with ≥ 1 row
 
-  /// Distance of pair i at the state in `data` (narrow phase, world witnesses).
-  Distance pair_distance(const model::Data& data, int i) const;
+  /// Distance of pair i at the state in `data` (narrow phase, world witnesses); `guess`: a
+  /// direction from b to a to warm-start GJK with (e.g. the previous normal).
+  Distance pair_distance(const model::Data& data, int i,
+                         const Eigen::Vector3d* guess = nullptr) const;
   /// J_d (1 x nv) of a distance result `d` of pair i: ḋ = J_d v. Needs data.J.
   void distance_jacobian(const model::Data& data, int i, const Distance& d,
                          Eigen::Ref<Eigen::RowVectorXd> Jd) const;

@@ -203,9 +203,10 @@ bool closest(Simplex& s, Vector3d& out) {
 
 // GJK on the cores. Returns false when the cores intersect; else the core distance and witnesses.
 bool gjk(const ConvexShape& A, const Eigen::Isometry3d& Xa, const ConvexShape& B,
-         const Eigen::Isometry3d& Xb, Vector3d& pa, Vector3d& pb, int& iterations) {
+         const Eigen::Isometry3d& Xb, const Vector3d* guess, Vector3d& pa, Vector3d& pb,
+         int& iterations) {
   Simplex s;
-  Vector3d d = Xa.translation() - Xb.translation();
+  Vector3d d = guess != nullptr ? *guess : Vector3d(Xa.translation() - Xb.translation());
   if (d.squaredNorm() < 1e-24) d = Vector3d::UnitX();
   s.v[0].a = support_world(A, Xa, -d);
   s.v[0].b = support_world(B, Xb, d);
@@ -267,15 +268,15 @@ double shrink(ConvexShape& s) {
 }  // namespace
 
 Distance distance(const ConvexShape& a, const Eigen::Isometry3d& X_a, const ConvexShape& b,
-                  const Eigen::Isometry3d& X_b) {
+                  const Eigen::Isometry3d& X_b, const Eigen::Vector3d* guess) {
   Distance r;
   Vector3d pa, pb;
   ConvexShape A = a, B = b;
-  bool apart = gjk(A, X_a, B, X_b, pa, pb, r.iterations);
+  bool apart = gjk(A, X_a, B, X_b, guess, pa, pb, r.iterations);
   if (!apart) {
     // The cores overlap: retry on shrunk cores (rounded shapes inside the originals).
     const double ma = shrink(A), mb = shrink(B);
-    if (ma + mb > 0.0) apart = gjk(A, X_a, B, X_b, pa, pb, r.iterations);
+    if (ma + mb > 0.0) apart = gjk(A, X_a, B, X_b, guess, pa, pb, r.iterations);
   }
   if (!apart) {
     r.valid = false;

@@ -47,8 +47,10 @@ struct Distance {
 };
 
 /// Distance between shape A placed at X_a and shape B placed at X_b (world). Allocation-free.
+/// `guess` (optional, 3, world): a direction from B to A to start from, e.g. the normal of the
+/// previous cycle (warm start: GJK then needs one or two iterations on a slowly moving pair).
 Distance distance(const ConvexShape& a, const Eigen::Isometry3d& X_a, const ConvexShape& b,
-                  const Eigen::Isometry3d& X_b);
+                  const Eigen::Isometry3d& X_b, const Eigen::Vector3d* guess = nullptr);
 
 /// Signed distance between shape A placed at X_a and the half-space {x : n·(x − p) ≤ 0}
 /// (n unit outward, world); p_b is A's deepest point projected on the plane.

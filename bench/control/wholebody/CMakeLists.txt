@@ -1,1 +1,2 @@
 corniche_add_bench(NAME wholebody_bench SOURCES wholebody_bench.cpp LIBS corniche_wholebody)
+corniche_add_bench(NAME collision_bench SOURCES collision_bench.cpp LIBS corniche_wholebody)

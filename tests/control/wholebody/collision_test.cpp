@@ -193,6 +193,12 @@ TEST(ConvexDistance, RandomBoxPairsAgreeWithAFeatureByFeatureDistance) {
     ++separated;
     EXPECT_NEAR(d.distance, ref, 1e-8) << k;
     expect_consistent(d, 1e-8);
+    // Warm start from any direction (here a random one) converges to the same distance.
+    const Vector3d guess = Vector3d(u(rng), u(rng), u(rng)).normalized();
+    EXPECT_NEAR(cw::distance(cw::ConvexShape::box(sa), pose(ca, Ra), cw::ConvexShape::box(sb),
+                             pose(cb, Rb), &guess)
+                    .distance,
+                ref, 1e-8);
     // The witnesses lie on the boxes' surfaces.
     EXPECT_LT(point_box(pose(ca, Ra), 0.5 * sa, d.p_a), 1e-8);
     EXPECT_LT(point_box(pose(cb, Rb), 0.5 * sb, d.p_b), 1e-8);
@@ -470,7 +476,7 @@ TEST(CollisionDampers, MistralPairsAreClearInHalfSitting) {
   // distance (the feet, 4 cm apart side by side, are inside the interval but not the safety
   // distance), and the description lists the arms, legs and forearm-environment pairs.
   const cm::RobotDescription& r = mistral();
-  EXPECT_EQ(r.collisions.self.size(), 15u);
+  EXPECT_EQ(r.collisions.self.size(), 17u);
   EXPECT_EQ(r.collisions.environment, (std::vector<std::string>{"l_forearm", "r_forearm"}));
   const cs::Scene scene = cs::load_scene(CORNICHE_SOURCE_DIR "/assets/scenes/corniche.yaml");
   cw::CollisionDampers col(r.model, r, cw::DamperSettings{});
