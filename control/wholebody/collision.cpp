@@ -119,18 +119,18 @@ Eigen::Isometry3d CollisionDampers::placement(const model::Data& data, int shape
 }
 
 Distance CollisionDampers::pair_distance(const model::Data& data, int i,
-                                         const Eigen::Vector3d* guess) const {
+                                         const Eigen::Vector3d* guess, double stop_beyond) const {
   const MonitoredPair& p = pairs_[static_cast<std::size_t>(i)];
   const ConvexShape& A = shapes_[static_cast<std::size_t>(p.a)].shape;
   const Eigen::Isometry3d Xa = placement(data, p.a);
   if (p.b >= 0)
     return distance(A, Xa, shapes_[static_cast<std::size_t>(p.b)].shape, placement(data, p.b),
-                    guess);
+                    guess, stop_beyond);
   const scene::Terrain& t = terrain_[static_cast<std::size_t>(p.terrain)];
   if (t.kind == scene::TerrainKind::Plane)
     return distance_to_halfspace(A, Xa, t.pose.position,
                                  t.pose.orientation * Eigen::Vector3d::UnitZ());
-  return distance(A, Xa, ConvexShape::box(t.size), t.pose.isometry(), guess);
+  return distance(A, Xa, ConvexShape::box(t.size), t.pose.isometry(), guess, stop_beyond);
 }
 
 void CollisionDampers::distance_jacobian(const model::Data& data, int i, const Distance& d,
@@ -198,9 +198,9 @@ int CollisionDampers::update(const model::Data& data, const Eigen::Ref<const Eig
       continue;
     }
     // Warm start from the last normal while the pair stays within the broad phase.
-    const bool warm = p.checked && p.last.valid;
+    const bool warm = p.checked && p.last.valid && p.last.exact;
     const Eigen::Vector3d guess = p.last.normal;
-    p.last = pair_distance(data, i, warm ? &guess : nullptr);
+    p.last = pair_distance(data, i, warm ? &guess : nullptr, s.collision_interval);
     p.checked = true;
     if (!p.last.valid || p.last.distance >= s.collision_interval) {
       // Deep penetration has no normal to push along; it is counted, not constrained.

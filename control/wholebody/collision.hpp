@@ -87,8 +87,8 @@ class CollisionDampers {
 
   /// Distance of pair i at the state in `data` (narrow phase, world witnesses); `guess`: a
   /// direction from b to a to warm-start GJK with (e.g. the previous normal).
-  Distance pair_distance(const model::Data& data, int i,
-                         const Eigen::Vector3d* guess = nullptr) const;
+  Distance pair_distance(const model::Data& data, int i, const Eigen::Vector3d* guess = nullptr,
+                         double stop_beyond = std::numeric_limits<double>::infinity()) const;
   /// J_d (1 x nv) of a distance result `d` of pair i: ḋ = J_d v. Needs data.J.
   void distance_jacobian(const model::Data& data, int i, const Distance& d,
                          Eigen::Ref<Eigen::RowVectorXd> Jd) const;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace corniche::wholebody {
 
@@ -44,6 +45,8 @@ double ConvexShape::bounding_radius() const {
 }
 
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // A vertex of the Minkowski-difference simplex: w = a − b with a, b support points (world).
 struct Vertex {
@@ -203,8 +206,8 @@ bool closest(Simplex& s, Vector3d& out) {
 
 // GJK on the cores. Returns false when the cores intersect; else the core distance and witnesses.
 bool gjk(const ConvexShape& A, const Eigen::Isometry3d& Xa, const ConvexShape& B,
-         const Eigen::Isometry3d& Xb, const Vector3d* guess, Vector3d& pa, Vector3d& pb,
-         int& iterations) {
+         const Eigen::Isometry3d& Xb, const Vector3d* guess, double stop_beyond, Vector3d& pa,
+         Vector3d& pb, int& iterations, double& lower) {
   Simplex s;
   Vector3d d = guess != nullptr ? *guess : Vector3d(Xa.translation() - Xb.translation());
   if (d.squaredNorm() < 1e-24) d = Vector3d::UnitX();
@@ -228,7 +231,13 @@ bool gjk(const ConvexShape& A, const Eigen::Isometry3d& Xa, const ConvexShape& B
     nv.b = support_world(B, Xb, v);
     nv.w = nv.a - nv.b;
     // Lower bound v·w/|v| and upper bound |v| on the distance are within kTol: converged.
-    if (vv - v.dot(nv.w) <= kTol * std::sqrt(vv)) break;
+    const double vw = v.dot(nv.w);
+    if (vv - vw <= kTol * std::sqrt(vv)) break;
+    // Far apart for the caller: the lower bound already exceeds what it needs to know.
+    if (vw > 0.0 && vw * vw > stop_beyond * stop_beyond * vv) {
+      lower = vw / std::sqrt(vv);
+      return true;
+    }
     bool repeated = false;
     for (int i = 0; i < s.n; ++i)
       repeated = repeated || (s.v[static_cast<std::size_t>(i)].w - nv.w).squaredNorm() < 1e-28;
@@ -247,6 +256,7 @@ bool gjk(const ConvexShape& A, const Eigen::Isometry3d& Xa, const ConvexShape& B
   }
   pa.setZero();
   pb.setZero();
+  lower = -1.0;
   for (int i = 0; i < s.n; ++i) {
     pa += s.lambda[static_cast<std::size_t>(i)] * s.v[static_cast<std::size_t>(i)].a;
     pb += s.lambda[static_cast<std::size_t>(i)] * s.v[static_cast<std::size_t>(i)].b;
@@ -268,15 +278,22 @@ double shrink(ConvexShape& s) {
 }  // namespace
 
 Distance distance(const ConvexShape& a, const Eigen::Isometry3d& X_a, const ConvexShape& b,
-                  const Eigen::Isometry3d& X_b, const Eigen::Vector3d* guess) {
+                  const Eigen::Isometry3d& X_b, const Eigen::Vector3d* guess, double stop_beyond) {
   Distance r;
   Vector3d pa, pb;
   ConvexShape A = a, B = b;
-  bool apart = gjk(A, X_a, B, X_b, guess, pa, pb, r.iterations);
+  double lower = -1.0;
+  const double core_stop = stop_beyond + a.radius + b.radius;
+  bool apart = gjk(A, X_a, B, X_b, guess, core_stop, pa, pb, r.iterations, lower);
+  if (apart && lower >= 0.0) {
+    r.distance = lower - a.radius - b.radius;  // a lower bound ≥ stop_beyond, no witnesses
+    r.exact = false;
+    return r;
+  }
   if (!apart) {
     // The cores overlap: retry on shrunk cores (rounded shapes inside the originals).
     const double ma = shrink(A), mb = shrink(B);
-    if (ma + mb > 0.0) apart = gjk(A, X_a, B, X_b, guess, pa, pb, r.iterations);
+    if (ma + mb > 0.0) apart = gjk(A, X_a, B, X_b, guess, kInfinity, pa, pb, r.iterations, lower);
   }
   if (!apart) {
     r.valid = false;

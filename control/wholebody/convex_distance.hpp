@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 
 namespace corniche::wholebody {
 
@@ -44,13 +45,16 @@ struct Distance {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< (3) unit, from B to A
   bool valid = true;   ///< false: deep penetration, no normal (distance is an upper bound)
   int iterations = 0;  ///< GJK iterations (all passes)
+  bool exact = true;   ///< false: stopped early beyond `stop_beyond`, distance a lower bound
 };
 
 /// Distance between shape A placed at X_a and shape B placed at X_b (world). Allocation-free.
 /// `guess` (optional, 3, world): a direction from B to A to start from, e.g. the normal of the
-/// previous cycle (warm start: GJK then needs one or two iterations on a slowly moving pair).
+/// previous cycle (warm start). `stop_beyond` (m): stop as soon as the distance is known to
+/// exceed it (then exact = false, distance is that lower bound, no witnesses).
 Distance distance(const ConvexShape& a, const Eigen::Isometry3d& X_a, const ConvexShape& b,
-                  const Eigen::Isometry3d& X_b, const Eigen::Vector3d* guess = nullptr);
+                  const Eigen::Isometry3d& X_b, const Eigen::Vector3d* guess = nullptr,
+                  double stop_beyond = std::numeric_limits<double>::infinity());
 
 /// Signed distance between shape A placed at X_a and the half-space {x : n·(x − p) ≤ 0}
 /// (n unit outward, world); p_b is A's deepest point projected on the plane.

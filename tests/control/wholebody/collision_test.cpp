@@ -199,6 +199,20 @@ TEST(ConvexDistance, RandomBoxPairsAgreeWithAFeatureByFeatureDistance) {
                              pose(cb, Rb), &guess)
                     .distance,
                 ref, 1e-8);
+    // Early stop: beyond a threshold below the distance, a lower bound above the threshold and
+    // at most the distance; below it, the exact distance.
+    const auto far = cw::distance(cw::ConvexShape::box(sa), pose(ca, Ra), cw::ConvexShape::box(sb),
+                                  pose(cb, Rb), nullptr, 0.5 * ref);
+    if (!far.exact) {
+      EXPECT_GT(far.distance, 0.5 * ref);
+      EXPECT_LE(far.distance, ref + 1e-12);
+    } else {
+      EXPECT_NEAR(far.distance, ref, 1e-8);
+    }
+    EXPECT_NEAR(cw::distance(cw::ConvexShape::box(sa), pose(ca, Ra), cw::ConvexShape::box(sb),
+                             pose(cb, Rb), nullptr, 2.0 * ref)
+                    .distance,
+                ref, 1e-8);
     // The witnesses lie on the boxes' surfaces.
     EXPECT_LT(point_box(pose(ca, Ra), 0.5 * sa, d.p_a), 1e-8);
     EXPECT_LT(point_box(pose(cb, Rb), 0.5 * sb, d.p_b), 1e-8);
