@@ -107,3 +107,21 @@ TEST(ClosedLoopJvrc1, DISABLED_FlatWalk) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_flat.yaml"), 60.0));
 }
+
+// The corniche (jvrc1_corniche.yaml, plank top at 1.0 m). Disabled: in a HEAD snapshot with the
+// exact foot hulls the first palm lands on the plank, but over the ridge shuffle the CoM sinks
+// from the stances' 0.88 m to 0.73 m (CoM z is tracked at weight 20 while the palm holds) and
+// JVRC-1 falls at 12.8 s (stance 20 of 117, friction 7 %). With 0.6 s on every transition it
+// sinks the same way (13.6 s).
+TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
+  SKIP_WITHOUT_JVRC();
+  expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));
+}
+
+// The carry (jvrc1_carry.yaml, Mistral's box and course). Disabled: reaching for the box with
+// the left hand the waist pitch runs to its -0.52 rad limit, the CoM goes 0.1 m back and JVRC-1
+// falls at 2.7 s (stance 2 -> 3); with the box and pedestal 0.1 m higher it falls at 3.1 s.
+TEST(ClosedLoopJvrc1, DISABLED_Carry) {
+  SKIP_WITHOUT_JVRC();
+  expect_accepted(run_scene(jvrc1_scene("jvrc1_carry.yaml"), 120.0));
+}
