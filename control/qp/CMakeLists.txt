@@ -4,6 +4,7 @@ add_library(corniche_qp
   kkt.cpp
   solver.cpp
   condensed_factor.cpp
+  detail/blocks.cpp
   detail/cholesky.cpp
   detail/gram_ldl.cpp
   detail/rows.cpp

@@ -20,6 +20,7 @@
 #include <limits>
 #include <vector>
 
+#include "control/qp/detail/blocks.hpp"
 #include "control/qp/detail/cholesky.hpp"
 #include "control/qp/detail/gram_ldl.hpp"
 #include "control/qp/detail/rows.hpp"
@@ -35,17 +36,19 @@ struct Entry {
   int row = 0;
   signed char side = 1;  // +1 upper side or equality, -1 lower side
   int slot = 0;          // column of M holding m = L⁻¹ σ aᵀ
+  int lo = 0, hi = 0;    // support [lo, hi) of m
 };
 
-bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& m, int* bad_row, int* bad_col) {
-  for (Eigen::Index c = 0; c < m.cols(); ++c)
-    for (Eigen::Index r = 0; r < m.rows(); ++r)
-      if (!std::isfinite(m(r, c))) {
-        *bad_row = static_cast<int>(r);
-        *bad_col = static_cast<int>(c);
-        return false;
-      }
-  return true;
+// a[lo, hi) · b[lo, hi): a plain loop for the short supports of contact rows, Eigen's
+// vectorised dot for long ones
+double support_dot(const double* a, const double* b, int lo, int hi) {
+  if (hi - lo <= 8) {
+    double s = 0.0;
+    for (int i = lo; i < hi; ++i) s += a[i] * b[i];
+    return s;
+  }
+  using CMap = Eigen::Map<const Eigen::VectorXd>;
+  return CMap(a + lo, hi - lo).dot(CMap(b + lo, hi - lo));
 }
 
 }  // namespace
@@ -57,8 +60,7 @@ struct Solver::Workspace {
         rows(mx),
         L(Eigen::MatrixXd::Zero(mx.n, mx.n)),
         H_last(Eigen::MatrixXd::Zero(mx.n, mx.n)),
-        A_last(Eigen::MatrixXd::Zero(mx.n_ineq, mx.n)),
-        Aeq_last(Eigen::MatrixXd::Zero(mx.n_eq, mx.n)),
+        blocks(mx.n),
         M(Eigen::MatrixXd::Zero(mx.n, mx.n + 1)),
         gram(mx.n + 1),
         scratch(Eigen::VectorXd::Zero(mx.n + 1)) {
@@ -85,7 +87,8 @@ struct Solver::Workspace {
   // factor of H (+ εI in proximal mode), (n x n) lower
   Eigen::MatrixXd L;
   // copies of the data last factorised / compressed: an Update flag with identical data is free
-  Eigen::MatrixXd H_last, A_last, Aeq_last;
+  // (A and A_eq are compared by the compression sweep itself: RowTable::set_matrices)
+  Eigen::MatrixXd H_last;
   bool factor_valid = false;
   bool structure_valid = false;
   // Where L comes from: the Cholesky of problem.H, or a caller's factor (solve_factored). With
@@ -97,8 +100,16 @@ struct Solver::Workspace {
   // An upper factor whose columns [tri, n) are zero above the diagonal (decoupled variables,
   // such as padded contact slots): the triangular solves only run over [0, tri).
   int tri = 0;
+  // With a lower factor, m_k runs from a_k's first non-zero to the end of the block of H
+  // holding its last one (detail/blocks: L has H's block-diagonal structure).
   int sup_lo(int row) const { return upper() ? 0 : rows.first(row); }
-  int sup_hi(int row) const { return upper() ? rows.last(row) + 1 : dims.n; }
+  int sup_hi(int row) const {
+    const int last = rows.last(row);
+    if (upper()) return last + 1;
+    return last < 0 ? 0 : blocks.block_end(last);
+  }
+  // block-diagonal structure of H (Own) or one dense block (GivenLower)
+  detail::Blocks blocks;
   bool proximal = false;
   double eps = 0.0;
   double h_scale = 1.0;
@@ -108,6 +119,9 @@ struct Solver::Workspace {
   std::vector<int> free_slots;
   std::vector<Entry> W;  // (n+1), first nw used
   int nw = 0;
+  // W[0, np) are equalities in slots 0 … np-1 (the rebuild adds them first, into the first
+  // free slots, and they are never removed): runs of them are blocks of adjacent columns
+  int np = 0;
   bool ws_valid = false;                 // W, M and gram agree with the current L and rows
   std::vector<int> pos;                  // (rows) position in W or -1
   std::vector<signed char> bound_state;  // (n) warm-start side per bound
@@ -156,16 +170,14 @@ struct Solver::Workspace {
       return say("A is not n_ineq x n (%d x %d)", d.n_ineq, d.n);
     if (p.u.size() != d.n_ineq) return say("u has size %d, l has %d", int(p.u.size()), d.n_ineq);
     if (p.lb.size() != d.n || p.ub.size() != d.n) return say("lb or ub is not of size n = %d", d.n);
-    int br = 0, bc = 0;
     if (check_h && (changed & UpdateHessian)) {
-      for (int c = 0; c < d.n; ++c)
+      for (int c = 0; c < d.n; ++c) {
+        if (p.H.col(c).segment(c, d.n - c).allFinite()) continue;
         for (int r2 = c; r2 < d.n; ++r2)
           if (!std::isfinite(p.H(r2, c))) return say("H(%d, %d) is not finite", r2, c);
+      }
     }
-    if (changed & UpdateConstraints) {
-      if (!all_finite(p.A, &br, &bc)) return say("A(%d, %d) is not finite", br, bc);
-      if (!all_finite(p.A_eq, &br, &bc)) return say("A_eq(%d, %d) is not finite", br, bc);
-    }
+    // A and A_eq are checked for finite entries by RowTable::set_matrices
     for (int i = 0; i < d.n; ++i)
       if (!std::isfinite(p.g[i])) return say("g[%d] is not finite", i);
     for (int i = 0; i < d.n_eq; ++i)
@@ -206,11 +218,6 @@ struct Solver::Workspace {
         return false;
     return true;
   }
-  bool same_constraints(const Problem& p) const {
-    const Dimensions d = p.dimensions();
-    return (A_last.topLeftCorner(d.n_ineq, d.n).array() == p.A.array()).all() &&
-           (Aeq_last.topLeftCorner(d.n_eq, d.n).array() == p.A_eq.array()).all();
-  }
 
   // Returns false (message set) if H is not convex.
   bool factor(const Problem& p) {
@@ -220,14 +227,15 @@ struct Solver::Workspace {
     proximal = false;
     eps = 0.0;
     load_h(p, 0.0);
-    int fail = detail::cholesky_lower_inplace(L.topLeftCorner(n, n));
+    blocks.find(L.topLeftCorner(n, n));
+    int fail = blocks.cholesky(L.topLeftCorner(n, n));
     if (fail < 0) {
       const double min_pivot = n > 0 ? L.diagonal().head(n).array().square().minCoeff() : 1.0;
       if (min_pivot >= kSingularPivot * h_scale) return true;
     }
     // semidefinite or non-convex: H + τI must be positive definite for H to be convex
     load_h(p, settings.nonconvex_tolerance * h_scale);
-    fail = detail::cholesky_lower_inplace(L.topLeftCorner(n, n));
+    fail = blocks.cholesky(L.topLeftCorner(n, n));
     if (fail >= 0) {
       say("H has negative curvature (Cholesky pivot %d fails even with H + %gI)", fail,
           settings.nonconvex_tolerance * h_scale);
@@ -235,7 +243,7 @@ struct Solver::Workspace {
     }
     eps = std::max(settings.proximal_epsilon, 10.0 * settings.nonconvex_tolerance) * h_scale;
     load_h(p, eps);
-    detail::cholesky_lower_inplace(L.topLeftCorner(n, n));
+    blocks.cholesky(L.topLeftCorner(n, n));
     proximal = true;
     return true;
   }
@@ -248,22 +256,25 @@ struct Solver::Workspace {
     std::fill(ineq_state.begin(), ineq_state.end(), 0);
   }
 
-  // m = L⁻¹ σ aᵀ into slot column, exploiting the leading zeros of a.
+  // m = L⁻¹ σ aᵀ into slot column, on its support [sup_lo, sup_hi) only: every reader of M
+  // stays inside a row's support, so the rest of the column is never written or read.
   void compute_m(int row, int side, int slot) {
-    const int n = dims.n;
-    auto m = M.col(slot).head(n);
-    m.setZero();
-    rows.axpy(row, static_cast<double>(side), m.data());
+    auto m = M.col(slot);
     const int lo = sup_lo(row), hi = sup_hi(row);
     if (hi <= lo) return;
+    m.segment(lo, hi - lo).setZero();
+    rows.axpy(row, static_cast<double>(side), m.data());
     if (upper()) {
       const int h = std::min(hi, tri);
       if (hi > h) m.segment(h, hi - h).array() /= L.diagonal().segment(h, hi - h).array();
       L.topLeftCorner(h, h).triangularView<Eigen::Upper>().solveInPlace(m.head(h));
     } else
-      L.block(lo, lo, n - lo, n - lo)
-          .triangularView<Eigen::Lower>()
-          .solveInPlace(m.segment(lo, n - lo));
+      blocks.forward(L, m.data(), lo, hi);
+  }
+  // ‖m‖² of a row computed by compute_m
+  double m_norm2(int row, int slot) const {
+    const int lo = sup_lo(row), hi = sup_hi(row);
+    return hi > lo ? M.col(slot).segment(lo, hi - lo).squaredNorm() : 0.0;
   }
 
   // y ← F⁻¹ y and y ← F⁻ᵀ y (y of size n) for the factor in L.
@@ -273,7 +284,7 @@ struct Solver::Workspace {
       y.tail(n - tri).array() /= L.diagonal().segment(tri, n - tri).array();
       L.topLeftCorner(tri, tri).triangularView<Eigen::Upper>().solveInPlace(y.head(tri));
     } else
-      L.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(y);
+      blocks.forward(L, y.data(), 0, n);
   }
   void back_solve(Eigen::Ref<Eigen::VectorXd> y) const {
     const int n = dims.n;
@@ -281,7 +292,7 @@ struct Solver::Workspace {
       y.tail(n - tri).array() /= L.diagonal().segment(tri, n - tri).array();
       L.topLeftCorner(tri, tri).triangularView<Eigen::Upper>().adjoint().solveInPlace(y.head(tri));
     } else
-      L.topLeftCorner(n, n).triangularView<Eigen::Lower>().adjoint().solveInPlace(y);
+      blocks.backward(L, y.head(n));
   }
 
   // ½‖Fᵀx‖² + gᵀx from the caller's factor, column by column (no temporary).
@@ -314,6 +325,7 @@ struct Solver::Workspace {
       if (!(L(c, c) > 1e-8 * dmax))
         return say("factor diagonal %d = %g is not positive (relative to %g)", c, L(c, c), dmax);
     source = up ? Source::GivenUpper : Source::GivenLower;
+    blocks.set_dense(n);
     tri = n;
     if (up)
       while (tri > 0 && L.col(tri - 1).head(tri - 1).isZero(0.0)) --tri;
@@ -329,19 +341,19 @@ struct Solver::Workspace {
 
   // Gram row of slot against W, then the candidate pivot.
   double prepare(int row, int slot) {
-    const int n = dims.n;
-    auto m = M.col(slot).head(n);
+    auto m = M.col(slot);
+    const int row_lo = sup_lo(row), row_hi = sup_hi(row);
     for (int k = 0; k < nw; ++k) {
-      const int lo = std::max(sup_lo(row), sup_lo(W[k].row));
-      const int hi = std::min(sup_hi(row), sup_hi(W[k].row));
-      r[k] = hi > lo ? M.col(W[k].slot).segment(lo, hi - lo).dot(m.segment(lo, hi - lo)) : 0.0;
+      const int lo = std::max(row_lo, W[k].lo), hi = std::min(row_hi, W[k].hi);
+      r[k] = support_dot(M.col(W[k].slot).data(), m.data(), lo, hi);
     }
-    return gram.prepare(r.data(), m.squaredNorm());
+    return gram.prepare(r.data(), m_norm2(row, slot));
   }
 
   void append(int row, int side, int slot, double mu_new) {
     gram.append();
-    W[nw] = Entry{row, static_cast<signed char>(side), slot};
+    W[nw] = Entry{row, static_cast<signed char>(side), slot, sup_lo(row), sup_hi(row)};
+    if (np == nw && slot == nw && rows.is_equality(row)) ++np;
     mu[nw] = mu_new;
     dW[nw] = compute_d(W[nw]);
     pos[row] = nw;
@@ -349,6 +361,7 @@ struct Solver::Workspace {
   }
 
   void remove(int k) {
+    if (k < np) np = k;  // (equalities are never removed; kept correct anyway)
     pos[W[k].row] = -1;
     free_slots.push_back(W[k].slot);
     gram.remove(k);
@@ -364,6 +377,7 @@ struct Solver::Workspace {
   void clear_working_set() {
     for (int k = 0; k < nw; ++k) pos[W[k].row] = -1;
     nw = 0;
+    np = 0;
     gram.clear();
     free_slots.clear();
     for (int s = dims.n; s >= 0; --s) free_slots.push_back(s);
@@ -377,7 +391,7 @@ struct Solver::Workspace {
     if (nw >= dims.n) return false;
     const int slot = free_slots.back();
     compute_m(row, side, slot);
-    const double s = M.col(slot).head(dims.n).squaredNorm();
+    const double s = m_norm2(row, slot);
     const double pivot = prepare(row, slot);
     if (!(pivot > settings.zero_tolerance * s)) return false;
     free_slots.pop_back();
@@ -405,29 +419,50 @@ struct Solver::Workspace {
   }
 
   // ---- the dual active-set iterations -----------------------------------------------------
-  void compute_x() {
+  // out = Σ_k c_k m_k over W (out of size n). Runs of the equality prefix with one support
+  // (e.g. all contact rows) are adjacent columns of M: one matrix-vector product each; the
+  // other rows (mostly a few entries: friction rows, bounds) by plain loops, where Eigen's
+  // set-up would cost more than the arithmetic.
+  void combine(const double* c, Eigen::Ref<Eigen::VectorXd> out) const {
+    out.setZero();
+    double* __restrict o = out.data();
+    auto axpy = [&](int k) {
+      const double* __restrict m = M.col(W[k].slot).data();
+      const double a = c[k];
+      for (int i = W[k].lo; i < W[k].hi; ++i) o[i] += a * m[i];
+    };
+    for (int k = 0; k < np;) {
+      int e = k + 1;
+      while (e < np && W[e].lo == W[k].lo && W[e].hi == W[k].hi) ++e;
+      const int lo = W[k].lo, len = W[k].hi - W[k].lo;
+      if (e - k > 1 && len > 0)
+        out.segment(lo, len).noalias() +=
+            M.block(lo, k, len, e - k) * Eigen::Map<const Eigen::VectorXd>(c + k, e - k);
+      else
+        for (int j = k; j < e; ++j) axpy(j);
+      k = e;
+    }
+    for (int k = np; k < nw; ++k) axpy(k);
+  }
+
+  void compute_x() {  // x = x_u + L⁻ᵀv, v = -M_Wᵀμ
     const int n = dims.n;
     auto vv = v.head(n);
-    vv.setZero();
-    for (int k = 0; k < nw; ++k) {
-      const int lo = sup_lo(W[k].row), len = sup_hi(W[k].row) - lo;
-      if (len > 0) vv.segment(lo, len).noalias() -= mu[k] * M.col(W[k].slot).segment(lo, len);
-    }
+    combine(mu.data(), vv);
     back_solve(vv);
-    x.head(n) = xu.head(n) + vv;
+    x.head(n) = xu.head(n) - vv;
   }
 
   // Most violated row outside W (scaled by its norm); returns -1 if none beyond tolerance.
   int most_violated(int* side_out) const {
-    const int n = dims.n, rows_n = n + dims.n_ineq;  // equalities are never added
+    const int n = dims.n;  // equalities are never added: constraining() has none
     const double xn = n > 0 ? x.head(n).lpNorm<Eigen::Infinity>() : 0.0;
     const double tol = settings.primal_tolerance;
     double best = 0.0;
     int best_row = -1;
-    for (int row = 0; row < rows_n; ++row) {
+    for (const int row : rows.constraining()) {
       if (pos[row] >= 0) continue;
       const double nr = rows.norm(row);
-      if (nr == 0.0) continue;
       const double ax = rows.dot(row, x.data());
       const double hi = rows.hi(row), lo = rows.lo(row);
       const double vh = ax - hi, vl = lo - ax;
@@ -453,9 +488,9 @@ struct Solver::Workspace {
         say("iteration limit (%d) reached", settings.max_iterations);
         return Status::IterationLimit;
       }
-      // dual solve on W: G μ* = -d_W
-      for (int k = 0; k < nw; ++k) mustar[k] = -dW[k];
-      gram.solve(mustar.data());
+      // dual solve on W: G μ* = -d_W (d_W only changes where W does)
+      gram.solve_incremental(dW.data(), mustar.data());
+      for (int k = 0; k < nw; ++k) mustar[k] = -mustar[k];
       int block = -1;
       double tmin = kInf;
       for (int k = 0; k < nw; ++k) {
@@ -497,12 +532,8 @@ struct Solver::Workspace {
     }
     gram.solve(mustar.data());  // Δμ = -G⁻¹ρ, Δv = M_Wᵀ G⁻¹ρ
     auto vv = v.head(n);
-    vv.setZero();
-    for (int k = 0; k < nw; ++k) {
-      const int lo = sup_lo(W[k].row), len = sup_hi(W[k].row) - lo;
-      if (len > 0) vv.segment(lo, len).noalias() += mustar[k] * M.col(W[k].slot).segment(lo, len);
-      mu[k] -= mustar[k];
-    }
+    combine(mustar.data(), vv);
+    for (int k = 0; k < nw; ++k) mu[k] -= mustar[k];
     back_solve(vv);
     x.head(n) += vv;
   }
@@ -513,7 +544,7 @@ struct Solver::Workspace {
     const int slot = free_slots.back();
     free_slots.pop_back();
     compute_m(row, side, slot);
-    const double s = M.col(slot).head(dims.n).squaredNorm();
+    const double s = m_norm2(row, slot);
     double mu_new = 0.0;
     for (;;) {
       const double pivot = prepare(row, slot);
@@ -556,6 +587,7 @@ struct Solver::Workspace {
     forward_solve(xuu);
     back_solve(xuu);
     for (int k = 0; k < nw; ++k) dW[k] = compute_d(W[k]);
+    gram.reset_rhs();  // d_W changed: the cached forward substitution is stale
     for (int k = 0; k < nw; ++k) mu[k] = 0.0;
   }
 
@@ -722,16 +754,22 @@ Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::
   const int n = d.n;
 
   // declared changes whose data are in fact identical keep the factor and the working set
-  if ((changed & UpdateConstraints) && same_shape && w.same_constraints(problem))
-    changed &= ~unsigned(UpdateConstraints);
   if ((changed & UpdateHessian) && was_valid && source == Source::Own && w.same_hessian(problem))
     changed &= ~unsigned(UpdateHessian);
   if (changed & UpdateConstraints) {
-    w.rows.set_matrices(problem);
-    w.A_last.topLeftCorner(d.n_ineq, n) = problem.A;
-    w.Aeq_last.topLeftCorner(d.n_eq, n) = problem.A_eq;
+    const detail::RowTable::Sweep sweep = w.rows.set_matrices(problem);
+    if (!sweep.finite) {
+      w.factor_valid = w.structure_valid = w.ws_valid = false;
+      const bool eq = sweep.bad_row >= d.n_ineq;
+      return finish(Status::InvalidInput,
+                    w.say("%s(%d, %d) is not finite", eq ? "A_eq" : "A",
+                          eq ? sweep.bad_row - d.n_ineq : sweep.bad_row, sweep.bad_col));
+    }
+    if (sweep.same && same_shape)
+      changed &= ~unsigned(UpdateConstraints);
+    else
+      w.ws_valid = false;
     w.structure_valid = true;
-    w.ws_valid = false;
   }
   if ((changed & UpdateHessian) && given) {
     w.ws_valid = false;

@@ -7,3 +7,7 @@ target_include_directories(qp_bench PRIVATE ${PROJECT_SOURCE_DIR})
 if(TARGET corniche_qp_reference)
   target_compile_definitions(qp_bench PRIVATE CORNICHE_HAVE_IPOPT)
 endif()
+# A fixed workload for instruction counts (valgrind --tool=callgrind), see qp_profile.cpp.
+add_executable(qp_profile qp_profile.cpp problems.cpp)
+corniche_target_defaults(qp_profile)
+target_link_libraries(qp_profile PRIVATE corniche_qp)

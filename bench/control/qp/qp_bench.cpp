@@ -3,6 +3,8 @@
 //   build/bin/qp_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 // Counters: iters = mean working-set changes per solve; for IPOPT, the largest relative
 // difference of objective and x against Solver over the sequence (checked once at setup).
+// At the end, a table of IPOPT's CPU-time median over each of Solver's (ratios measured in this
+// one process, so they hold on a loaded machine too).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "bench/control/qp/problems.hpp"
 #include "control/qp/condensed_factor.hpp"
@@ -177,6 +180,61 @@ void BM_Ipopt(benchmark::State& state, const std::string& name) {
 }
 #endif
 
+// The console output, plus the ratio table once every benchmark ran. Times are CPU-time
+// medians (the aggregate "median" with repetitions, else the single run), in ms.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  RatioReporter() : ConsoleReporter(OO_None) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      const bool single = r.run_type == Run::RT_Iteration && r.repetitions <= 1;
+      if (r.error_occurred || !(median || single)) continue;
+      const std::string name = r.run_name.function_name;
+      ms_[name] = r.GetAdjustedCPUTime();
+      const auto it = r.counters.find("obj_rel_diff");
+      if (it != r.counters.end()) obj_diff_[name] = it->second.value;
+    }
+  }
+
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::FILE* out = stdout;
+    bool header = false;
+    for (const char* family :
+         {"lipm16", "wholebody60", "wholebody100", "preview240", "preview480"}) {
+      const std::string f = family;
+      const auto ipopt = ms_.find(f + "/ipopt");
+      if (ipopt == ms_.end()) continue;
+      if (!header) {
+        std::fprintf(out,
+                     "\nIPOPT / Solver, CPU-time medians of this process (ms; ratio in "
+                     "parentheses):\n%-13s %9s %18s %18s %18s %18s %12s\n",
+                     "family", "ipopt", "cold", "warm", "warm_new_H", "new_H_riccati",
+                     "obj_rel_diff");
+        header = true;
+      }
+      std::fprintf(out, "%-13s %9.3f", family, ipopt->second);
+      for (const char* mode : {"corniche_cold", "corniche_warm", "corniche_warm_new_H",
+                               "corniche_warm_new_H_riccati"}) {
+        const auto it = ms_.find(f + "/" + mode);
+        if (it == ms_.end())
+          std::fprintf(out, " %18s", "-");
+        else
+          std::fprintf(out, " %8.4f (%6.0fx)", it->second, ipopt->second / it->second);
+      }
+      const auto d = obj_diff_.find(f + "/ipopt");
+      std::fprintf(out, " %12.1e\n", d == obj_diff_.end() ? 0.0 : d->second);
+    }
+    std::fflush(out);
+  }
+
+ private:
+  std::map<std::string, double> ms_, obj_diff_;
+};
+
 void register_all() {
   for (const char* name : {"lipm16", "wholebody60", "wholebody100", "preview240", "preview480"}) {
     const std::string n = name;
@@ -209,7 +267,8 @@ int main(int argc, char** argv) {
   corniche::qp::bench::register_all();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
+  corniche::qp::bench::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
 }

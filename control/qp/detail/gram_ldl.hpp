@@ -12,7 +12,10 @@ class GramLdl {
   explicit GramLdl(int capacity);
 
   int size() const { return size_; }
-  void clear() { size_ = 0; }
+  void clear() {
+    size_ = 0;
+    fwd_valid_ = 0;
+  }
 
   /// Prepares appending a row m with r = M_W m (size()) and s = ‖m‖². Returns the new pivot
   /// s - rᵀG⁻¹r: the squared distance of m from the span of the rows (≈ 0 if dependent).
@@ -25,6 +28,12 @@ class GramLdl {
   void remove(int k);
   /// b ← G⁻¹ b in place (size()).
   void solve(double* b) const;
+  /// x = G⁻¹ b (size()) for a right-hand side that changes only where rows are appended or
+  /// removed (the dual iterations' -d_W): the forward substitution of the rows kept since the
+  /// last call is reused, as DAQP does, so after an append it costs one row. Call reset_rhs()
+  /// whenever an entry of b that is kept changes.
+  void solve_incremental(const double* b, double* x);
+  void reset_rhs() { fwd_valid_ = 0; }
 
  private:
   int capacity_ = 0;
@@ -33,6 +42,8 @@ class GramLdl {
   Eigen::VectorXd D_;                                                         // (capacity) pivots
   Eigen::VectorXd l_new_;  // (capacity) prepared row of L
   Eigen::VectorXd work_;   // (capacity)
+  Eigen::VectorXd fwd_;    // (capacity) L⁻¹b of solve_incremental, valid on [0, fwd_valid_)
+  int fwd_valid_ = 0;
   double d_new_ = 0.0;
 };
 

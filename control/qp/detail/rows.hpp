@@ -17,10 +17,21 @@ class RowTable {
   /// Sizes every buffer for problems up to `max`.
   explicit RowTable(const Dimensions& max);
 
-  /// Copies the sparsity and values of A and A_eq (after a structure change).
-  void set_matrices(const Problem& p);
-  /// Copies l, u, lb, ub, b_eq.
+  /// What set_matrices found while compressing.
+  struct Sweep {
+    bool same = false;   ///< rows identical to the previous set_matrices (same dimensions)
+    bool finite = true;  ///< every entry of A and A_eq finite
+    int bad_row = -1;    ///< if not: general row (A's rows, then A_eq's) and column of one
+    int bad_col = -1;
+  };
+  /// Copies the sparsity and values of A and A_eq (after a structure change), in one sweep
+  /// that also compares them with the rows held so far and checks that they are finite.
+  Sweep set_matrices(const Problem& p);
+  /// Copies l, u, lb, ub, b_eq; lists the bounds and inequality rows that can be violated.
   void set_vectors(const Problem& p);
+  /// Bounds and inequality rows with a finite side and a non-zero row, ascending (the rows a
+  /// primal iterate may violate; free variables and absent rows are never looked at).
+  const std::vector<int>& constraining() const { return constraining_; }
 
   int n() const { return n_; }
   int n_ineq() const { return n_ineq_; }
@@ -40,7 +51,7 @@ class RowTable {
     if (r < n_) return x[r];
     double s = 0.0;
     const int g = r - n_;
-    for (int k = start_[g]; k < start_[g + 1]; ++k) s += val_[k] * x[col_[k]];
+    for (int k = start_[g]; k < stop_[g]; ++k) s += val_[k] * x[col_[k]];
     return s;
   }
   /// y += alpha a_r (y of size ≥ n).
@@ -50,13 +61,17 @@ class RowTable {
       return;
     }
     const int g = r - n_;
-    for (int k = start_[g]; k < start_[g + 1]; ++k) y[col_[k]] += alpha * val_[k];
+    for (int k = start_[g]; k < stop_[g]; ++k) y[col_[k]] += alpha * val_[k];
   }
 
  private:
   int n_ = 0, n_ineq_ = 0, n_eq_ = 0;
-  std::vector<int> start_;  // (n_ineq + n_eq + 1) CSR row starts of the general rows
-  std::vector<int> col_;    // (nnz) column indices
+  // general row g holds its non-zeros at [start_[g], stop_[g]), start_[g] = g·n (room for a
+  // dense row), so one sweep down the columns fills every row in column order
+  std::vector<int> start_, stop_;  // (n_ineq + n_eq)
+  std::vector<int> stop_old_;      // (n_ineq + n_eq) stop_ of the previous sweep
+  std::vector<int> constraining_;  // (≤ n + n_ineq)
+  std::vector<int> col_;           // (nnz) column indices
   std::vector<double> val_;
   std::vector<int> first_, last_;   // (rows)
   Eigen::VectorXd norm_, lo_, hi_;  // (rows)

@@ -1,9 +1,14 @@
 // Cross-check of Solver against IPOPT (an independent interior-point method) on random QPs
-// that are not built around a known optimum.
+// that are not built around a known optimum, and on the benchmark's problem families (the
+// issue asks the same optimum as IPOPT to 1e-6 relative on them).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <string>
 
+#include "bench/control/qp/problems.hpp"
+#include "control/qp/condensed_factor.hpp"
 #include "control/qp/reference/ipopt_reference.hpp"
 #include "control/qp/solver.hpp"
 #include "tests/control/qp/random_qp.hpp"
@@ -29,6 +34,56 @@ TEST(IpoptCrossCheck, RandomProblemsAgree) {
       EXPECT_LT((s.x() - ref.x).lpNorm<Eigen::Infinity>() / (1.0 + ref.x.lpNorm<Eigen::Infinity>()),
                 1e-5)
           << "n=" << d.n << " trial " << trial;
+    }
+  }
+}
+
+// Each family's first cycles, cold (the dense path) and, for the preview, through the Riccati
+// factor (solve_factored): objective within 1e-6 relative of IPOPT's, both evaluated with the
+// dense H by objective(); Solver's own KKT residuals ≤ 1e-9. x is compared loosely: on the
+// preview family (eigenvalues 1e-3 … 1.5e5) IPOPT's x is the less accurate one (README).
+TEST(IpoptCrossCheck, BenchmarkFamiliesHaveTheSameOptimum) {
+  struct Family {
+    std::string name;
+    bench::Sequence seq;
+  };
+  const Family families[] = {{"lipm16", bench::lipm_walking(2)},
+                             {"wholebody60", bench::whole_body(36, 8, 2)},
+                             {"wholebody100", bench::whole_body(40, 20, 2)},
+                             {"preview240", bench::multi_contact_preview(2, 2)},
+                             {"preview480", bench::multi_contact_preview(4, 1)}};
+  reference::IpoptQp ipopt(1e-10);
+  for (const Family& f : families) {
+    const Dimensions d = f.seq.problems[0].dimensions();
+    Solver dense(d), structured(d);
+    dense.settings().warm_start = false;
+    for (size_t t = 0; t < f.seq.problems.size(); ++t) {
+      const Problem& p = f.seq.problems[t];
+      const reference::IpoptResult ref = ipopt.solve(p);
+      ASSERT_TRUE(ref.optimal) << f.name << ": IPOPT status " << ref.status;
+      const double scale = std::max(1.0, std::abs(ref.objective));
+      const Result r = dense.solve(p);
+      ASSERT_EQ(r.status, Status::Optimal) << f.name << ": " << r.message;
+      EXPECT_LE(kkt_residuals(p, dense.x(), dense.y_eq(), dense.y_ineq(), dense.y_bounds()).max(),
+                1e-9)
+          << f.name;
+      EXPECT_LE(std::abs(objective(p, dense.x()) - ref.objective) / scale, 1e-6) << f.name;
+      EXPECT_LE((dense.x() - ref.x).lpNorm<Eigen::Infinity>() /
+                    std::max(1.0, ref.x.lpNorm<Eigen::Infinity>()),
+                1e-2)
+          << f.name;
+      if (f.seq.mpc_A.empty()) continue;
+      const int K = static_cast<int>(f.seq.mpc_A.size());
+      CondensedFactor cf(K, static_cast<int>(f.seq.mpc_A[0].rows()),
+                         static_cast<int>(f.seq.mpc_B[0].cols()));
+      cf.A = f.seq.mpc_A;
+      cf.B = f.seq.mpc_B;
+      cf.W = f.seq.mpc_W;
+      cf.R = f.seq.mpc_R;
+      ASSERT_EQ(cf.compute(structured.factor_storage(d.n)), -1);
+      const Result rs = structured.solve_factored_in_place(p, Triangle::Upper);
+      ASSERT_EQ(rs.status, Status::Optimal) << f.name << ": " << rs.message;
+      EXPECT_LE(std::abs(objective(p, structured.x()) - ref.objective) / scale, 1e-6) << f.name;
     }
   }
 }

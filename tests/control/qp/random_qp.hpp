@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <random>
 
 #include "control/qp/solver.hpp"
@@ -29,8 +30,11 @@ inline Eigen::MatrixXd random_spd(int n, double cond, std::mt19937& rng) {
 
 /// A QP with a unique known optimum: about `active_fraction` of the rows and bounds active
 /// (never more than n - n_eq active), strictly complementary multipliers.
+/// `shape`, if given, may change H, A and A_eq (e.g. a block-diagonal H, sparse rows) before the
+/// optimum is built.
 inline KnownQp random_known_qp(const Dimensions& d, double cond, double active_fraction,
-                               std::mt19937& rng) {
+                               std::mt19937& rng,
+                               const std::function<void(Problem&)>& shape = nullptr) {
   std::normal_distribution<double> N(0.0, 1.0);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   KnownQp k{Problem(d), {}, {}, {}, {}};
@@ -38,6 +42,7 @@ inline KnownQp random_known_qp(const Dimensions& d, double cond, double active_f
   p.H = random_spd(d.n, cond, rng);
   for (int i = 0; i < p.A.size(); ++i) p.A.data()[i] = N(rng);
   for (int i = 0; i < p.A_eq.size(); ++i) p.A_eq.data()[i] = N(rng);
+  if (shape) shape(p);
   k.x = Eigen::VectorXd::NullaryExpr(d.n, [&] { return N(rng); });
   k.y_eq = Eigen::VectorXd::NullaryExpr(d.n_eq, [&] { return N(rng); });
   k.y_ineq = Eigen::VectorXd::Zero(d.n_ineq);

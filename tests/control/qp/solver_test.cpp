@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "tests/control/qp/random_qp.hpp"
 
@@ -206,6 +207,54 @@ TEST(Solver, InvalidInputNamesTheCause) {
   wrong.H.setIdentity();
   wrong.u.resize(3);
   EXPECT_EQ(s.solve(wrong).status, Status::InvalidInput);
+}
+
+TEST(Solver, NonFiniteConstraintEntriesAreNamed) {
+  std::mt19937 rng(21);
+  testing::KnownQp k = testing::random_known_qp({6, 2, 4}, 10, 0.4, rng);
+  Problem& p = k.problem;
+  Solver s({6, 2, 4});
+  ASSERT_EQ(s.solve(p).status, Status::Optimal);
+  const double a01 = p.A(0, 1);
+  p.A(0, 1) = NAN;
+  Result r = s.solve(p);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_NE(std::string(r.message).find("A(0, 1)"), std::string::npos) << r.message;
+  p.A(0, 1) = a01;
+  const double e10 = p.A_eq(1, 0);
+  p.A_eq(1, 0) = -INFINITY;
+  r = s.solve(p);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_NE(std::string(r.message).find("A_eq(1, 0)"), std::string::npos) << r.message;
+  // repaired, the same solver solves it again (nothing stale kept from the failures)
+  p.A_eq(1, 0) = e10;
+  ASSERT_EQ(s.solve(p).status, Status::Optimal);
+  EXPECT_LT((s.x() - k.x).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+TEST(Solver, ConstraintChangesAreDetectedWhateverTheFlags) {
+  // UpdateAll with identical data keeps the working set (no iteration); a changed value or a
+  // changed sparsity pattern of A is seen, and the warm solve agrees with a fresh solver
+  std::mt19937 rng(22);
+  const Dimensions d{30, 5, 40};
+  testing::KnownQp k = testing::random_known_qp(d, 1e2, 0.5, rng);
+  Problem& p = k.problem;
+  Solver s(d);
+  ASSERT_EQ(s.solve(p).status, Status::Optimal);
+  EXPECT_EQ(s.solve(p, UpdateAll).iterations, 0);
+  auto agrees_with_fresh = [&](const char* what) {
+    Solver fresh(d);
+    ASSERT_EQ(fresh.solve(p).status, Status::Optimal) << what;
+    const Result r = s.solve(p, UpdateAll);
+    ASSERT_EQ(r.status, Status::Optimal) << what;
+    EXPECT_LT((s.x() - fresh.x()).lpNorm<Eigen::Infinity>(), 1e-9) << what;
+  };
+  p.A(3, 5) = 0.0;  // one entry fewer in row 3
+  agrees_with_fresh("pattern");
+  p.A(3, 5) = 0.7;  // the same pattern as at first, another value
+  agrees_with_fresh("value");
+  p.A_eq(4, 29) *= 1.5;  // the very last entry of the equalities
+  agrees_with_fresh("last equality entry");
 }
 
 TEST(Solver, IterationLimitOfOneIsReported) {

@@ -1,0 +1,54 @@
+// Block-diagonal structure of a symmetric matrix, found from its zero pattern, and the Cholesky
+// factor and triangular solves done block by block.
+//
+// A whole-body QP's Hessian is block diagonal: a dense block on the accelerations, small blocks
+// (or a diagonal) on the contact forces, a diagonal on the torques. The Cholesky factor keeps
+// that structure (no fill between blocks), so L⁻¹a for a force row stays on the row's own
+// block, and factorising, forward and back solves cost the sum over the blocks instead of n³/3
+// and n²/2. Runs of 1 x 1 blocks are kept as one diagonal segment.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace corniche::qp::detail {
+
+class Blocks {
+ public:
+  /// A contiguous diagonal block [begin, end); `diagonal` if it is a run of 1 x 1 blocks.
+  struct Segment {
+    int begin = 0, end = 0;
+    bool diagonal = false;
+  };
+
+  /// Sizes every buffer for matrices up to max_n x max_n.
+  explicit Blocks(int max_n);
+
+  /// Finds the finest contiguous block-diagonal partition of the symmetric S (n x n, lower
+  /// triangle read: S(i, j) == 0 exactly for i > j outside the blocks).
+  void find(const Eigen::Ref<const Eigen::MatrixXd>& S);
+  /// One dense block [0, n): no structure assumed.
+  void set_dense(int n);
+
+  /// End (exclusive) of the finest block holding index j (j + 1 in a diagonal run).
+  int block_end(int j) const { return end_[j]; }
+  int segment_count() const { return static_cast<int>(segs_.size()); }
+  const Segment& segment(int k) const { return segs_[k]; }
+  /// Index of the segment holding j.
+  int segment_of(int j) const { return seg_of_[j]; }
+
+  /// In-place lower Cholesky of A (n x n, lower triangle read, zero outside the blocks), block
+  /// by block. Returns -1 on success, else the index whose pivot was not positive.
+  int cholesky(Eigen::Ref<Eigen::MatrixXd> A) const;
+  /// y ← L⁻¹ y on rows [lo, hi) for y zero below lo (hi a block end: nothing is written past).
+  void forward(const Eigen::Ref<const Eigen::MatrixXd>& L, double* y, int lo, int hi) const;
+  /// y ← L⁻ᵀ y (y of size n).
+  void backward(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::VectorXd> y) const;
+
+ private:
+  std::vector<Segment> segs_;  // (≤ max_n)
+  std::vector<int> end_;       // (max_n)
+  std::vector<int> seg_of_;    // (max_n)
+};
+
+}  // namespace corniche::qp::detail

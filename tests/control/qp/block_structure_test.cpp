@@ -1,0 +1,210 @@
+// Tests of the block-diagonal path (detail/blocks): the partition found from H's zero pattern,
+// the block factor and solves against Eigen's dense Cholesky, and the solver on block-diagonal
+// Hessians with rows confined to one block (the whole-body shape) against optima known by
+// construction and analytic ones.
+#include "control/qp/detail/blocks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "control/qp/solver.hpp"
+#include "tests/control/qp/random_qp.hpp"
+
+namespace corniche::qp {
+namespace {
+
+using detail::Blocks;
+
+void expect_segment(const Blocks& b, int k, int begin, int end, bool diagonal) {
+  ASSERT_LT(k, b.segment_count());
+  EXPECT_EQ(b.segment(k).begin, begin) << "segment " << k;
+  EXPECT_EQ(b.segment(k).end, end) << "segment " << k;
+  EXPECT_EQ(b.segment(k).diagonal, diagonal) << "segment " << k;
+}
+
+TEST(Blocks, FindsTheFinestContiguousPartition) {
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(10, 10);
+  S(1, 0) = S(0, 1) = 0.5;  // [0, 3) coupled through rows 1 and 2
+  S(2, 0) = S(0, 2) = 0.1;
+  S(6, 5) = S(5, 6) = 0.2;  // [5, 7)
+  S(9, 7) = S(7, 9) = 0.3;  // [7, 10) one block although S(8, 7) = 0
+  S(0, 9) = 7.0;            // upper triangle: never read
+  Blocks b(10);
+  b.find(S);
+  ASSERT_EQ(b.segment_count(), 4);
+  expect_segment(b, 0, 0, 3, false);
+  expect_segment(b, 1, 3, 5, true);
+  expect_segment(b, 2, 5, 7, false);
+  expect_segment(b, 3, 7, 10, false);
+  const int ends[10] = {3, 3, 3, 4, 5, 7, 7, 10, 10, 10};
+  for (int j = 0; j < 10; ++j) EXPECT_EQ(b.block_end(j), ends[j]) << "j = " << j;
+  EXPECT_EQ(b.segment_of(4), 1);
+  EXPECT_EQ(b.segment_of(8), 3);
+
+  S(9, 0) = 1e-300;  // the first column reaches the last row: one dense block
+  b.find(S);
+  ASSERT_EQ(b.segment_count(), 1);
+  expect_segment(b, 0, 0, 10, false);
+
+  b.find(Eigen::MatrixXd::Zero(6, 6));  // no coupling at all: one diagonal run
+  ASSERT_EQ(b.segment_count(), 1);
+  expect_segment(b, 0, 0, 6, true);
+}
+
+// Block-diagonal SPD of size 12: [0, 5) dense, [5, 8) diagonal, [8, 10) dense, [10, 12) diag.
+Eigen::MatrixXd block_spd(std::mt19937& rng) {
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(12, 12);
+  S.block(0, 0, 5, 5) = testing::random_spd(5, 1e2, rng);
+  S.block(8, 8, 2, 2) = testing::random_spd(2, 10, rng);
+  for (int i : {5, 6, 7, 10, 11}) S(i, i) = 0.5 + i;
+  return S;
+}
+
+TEST(Blocks, FactorAndSolvesMatchTheDenseCholesky) {
+  std::mt19937 rng(5);
+  const Eigen::MatrixXd S = block_spd(rng);
+  Blocks b(12);
+  b.find(S);
+  ASSERT_EQ(b.segment_count(), 4);
+  Eigen::MatrixXd L = S;
+  ASSERT_EQ(b.cholesky(L), -1);
+  const Eigen::LLT<Eigen::MatrixXd> llt(S);
+  const Eigen::MatrixXd L_ref = llt.matrixL();
+  EXPECT_LT((Eigen::MatrixXd(L.triangularView<Eigen::Lower>()) - L_ref).norm(), 1e-12);
+
+  // a row supported on [6, 8] (a diagonal entry and the dense block [8, 10)): its L⁻¹a lives
+  // on [6, 10) and nothing past block_end(8) = 10 is touched
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(12);
+  a.segment(6, 3) << 1.0, -2.0, 0.5;
+  const Eigen::VectorXd m_ref = L_ref.triangularView<Eigen::Lower>().solve(a);
+  Eigen::VectorXd m = a;
+  m.tail(2).setConstant(42.0);  // sentinel beyond the support
+  b.forward(L, m.data(), 6, b.block_end(8));
+  EXPECT_LT((m.segment(6, 4) - m_ref.segment(6, 4)).norm(), 1e-13);
+  EXPECT_LT(m_ref.head(6).norm() + m_ref.tail(2).norm(), 1e-300);
+  EXPECT_EQ(m[10], 42.0);
+  EXPECT_EQ(m[11], 42.0);
+
+  const Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(12, -1.0, 2.0);
+  Eigen::VectorXd z = y;
+  b.backward(L, z);
+  EXPECT_LT((z - L_ref.transpose().triangularView<Eigen::Upper>().solve(y)).norm(), 1e-12);
+}
+
+TEST(Blocks, ReportsTheIndexOfANonPositivePivot) {
+  std::mt19937 rng(6);
+  Eigen::MatrixXd S = block_spd(rng);
+  Blocks b(12);
+  S(6, 6) = -1.0;  // in the diagonal run
+  b.find(S);
+  Eigen::MatrixXd L = S;
+  EXPECT_EQ(b.cholesky(L), 6);
+  S(6, 6) = 1.0;
+  S(9, 8) = S(8, 9) = 2.0 * std::sqrt(S(8, 8) * S(9, 9));  // the dense block [8, 10) indefinite
+  b.find(S);
+  L = S;
+  EXPECT_EQ(b.cholesky(L), 9);
+}
+
+// Whole-body shape: a dense block on the first nv variables (accelerations), 3 x 3 blocks or a
+// diagonal on the rest (forces); inequality rows on one force point (3 columns) or on the
+// accelerations; equality rows on everything (dynamics) or on the accelerations (contacts).
+void whole_body_shape(Problem& p, int nv, bool force_blocks, std::mt19937& rng) {
+  const int n = static_cast<int>(p.H.rows()), nf = n - nv;
+  p.H.setZero();
+  p.H.topLeftCorner(nv, nv) = testing::random_spd(nv, 1e2, rng);
+  for (int c = 0; c + 3 <= nf; c += 3)
+    p.H.block(nv + c, nv + c, 3, 3) =
+        force_blocks ? testing::random_spd(3, 10, rng)
+                     : Eigen::MatrixXd(Eigen::Vector3d(1e-2, 2e-2, 3e-2).asDiagonal());
+  for (int c = nf - nf % 3; c < nf; ++c) p.H(nv + c, nv + c) = 0.5;
+  std::uniform_int_distribution<int> point(0, nf / 3 - 1);
+  for (int i = 0; i < p.A.rows(); ++i) {
+    const Eigen::RowVectorXd row = p.A.row(i);
+    p.A.row(i).setZero();
+    if (i % 4 == 3)
+      p.A.row(i).head(nv) = row.head(nv);
+    else {
+      const int f = nv + 3 * point(rng);
+      p.A.row(i).segment(f, 3) = row.segment(f, 3);
+    }
+  }
+  for (int i = 0; i < p.A_eq.rows(); ++i)
+    if (i % 3 != 0) p.A_eq.row(i).tail(nf).setZero();
+}
+
+TEST(Solver, BlockDiagonalHessiansMatchTheirConstructedOptimum) {
+  // one solver (warm start on) through dense and block-diagonal Hessians in turn: the block
+  // structure and the supports of the working set must follow every change of H
+  std::mt19937 rng(13);
+  const Dimensions dims[] = {{100, 36, 100}, {60, 20, 60}, {30, 6, 40}};
+  for (const Dimensions& d : dims) {
+    Solver s(d);
+    for (int trial = 0; trial < 9; ++trial) {
+      const int kind = trial % 3;  // 0 dense H, 1 diagonal force part, 2 3 x 3 force blocks
+      const int nv = d.n * 2 / 5;
+      const testing::KnownQp k = testing::random_known_qp(d, 1e2, 0.4, rng, [&](Problem& p) {
+        if (kind > 0) whole_body_shape(p, nv, kind == 2, rng);
+      });
+      const Result r = s.solve(k.problem);
+      ASSERT_EQ(r.status, Status::Optimal)
+          << "n=" << d.n << " trial " << trial << ": " << r.message;
+      const double scale = 1.0 + k.x.lpNorm<Eigen::Infinity>();
+      EXPECT_LT((s.x() - k.x).lpNorm<Eigen::Infinity>() / scale, 1e-8) << "n=" << d.n;
+      // H is positive definite, so x is unique; the multipliers are not when more than three
+      // rows of one force point are active (then the KKT certificate below stands for them)
+      if (kind == 0) {
+        EXPECT_LT((s.y_ineq() - k.y_ineq).lpNorm<Eigen::Infinity>(), 1e-7);
+        EXPECT_LT((s.y_eq() - k.y_eq).lpNorm<Eigen::Infinity>(), 1e-7);
+      }
+      const KktResiduals kkt = kkt_residuals(k.problem, s.x(), s.y_eq(), s.y_ineq(), s.y_bounds());
+      EXPECT_LE(kkt.max(), 1e-9) << "n=" << d.n << " trial " << trial;
+      // the same problem again, warm: no working-set change
+      const Result again = s.solve(k.problem, UpdateVectors);
+      ASSERT_EQ(again.status, Status::Optimal);
+      EXPECT_EQ(again.iterations, 0);
+      EXPECT_LT((s.x() - k.x).lpNorm<Eigen::Infinity>() / scale, 1e-8);
+    }
+  }
+}
+
+TEST(Solver, BlockDiagonalHessianWithANegativeOrZeroBlock) {
+  // H = blockdiag(SPD 4 x 4, -1): non-convex, found in the diagonal run
+  std::mt19937 rng(3);
+  Problem p({5, 0, 0});
+  p.H.setZero();
+  p.H.topLeftCorner(4, 4) = testing::random_spd(4, 10, rng);
+  p.H(4, 4) = -1.0;
+  p.lb.setConstant(-1.0);
+  p.ub.setConstant(1.0);
+  Solver s({5, 1, 2});
+  EXPECT_EQ(s.solve(p).status, Status::NonConvex);
+  EXPECT_TRUE(s.x().allFinite());
+
+  // H = blockdiag(SPD 4 x 4, 0, 0) with g = (c, 1, -2): the linear part is decoupled, so
+  // x₄ = lb, x₅ = ub, and the quadratic part is the clamp-free minimiser -H₁⁻¹c (bounds loose)
+  Problem q({6, 0, 0});
+  q.H.setZero();
+  q.H.topLeftCorner(4, 4) = testing::random_spd(4, 10, rng);
+  q.g << 0.1, -0.2, 0.3, 0.05, 1.0, -2.0;
+  q.lb.setConstant(-100.0);
+  q.ub.setConstant(100.0);
+  q.lb[4] = -3.0;
+  q.ub[5] = 7.0;
+  Solver t({6, 0, 0});
+  const Result r = t.solve(q);
+  ASSERT_EQ(r.status, Status::Optimal) << r.message;
+  const Eigen::Vector4d x_quad = -q.H.topLeftCorner(4, 4).llt().solve(q.g.head(4));
+  EXPECT_LT((t.x().head(4) - x_quad).lpNorm<Eigen::Infinity>(), 1e-8);
+  EXPECT_NEAR(t.x()[4], -3.0, 1e-9);
+  EXPECT_NEAR(t.x()[5], 7.0, 1e-9);
+  EXPECT_NEAR(t.y_bounds()[4], -1.0, 1e-9);
+  EXPECT_NEAR(t.y_bounds()[5], 2.0, 1e-9);
+  EXPECT_LE(kkt_residuals(q, t.x(), t.y_eq(), t.y_ineq(), t.y_bounds()).max(), 1e-9);
+}
+
+}  // namespace
+}  // namespace corniche::qp
