@@ -76,6 +76,12 @@ struct ControllerConfig {
   /// True: the QP is linearised at the internally integrated joint state (mc_rtc's open loop,
   /// best with the position-PD loop); false: at the measured state.
   bool internal_joint_state = true;
+  /// True: the whole-body QP on (q̈, λ) with τ eliminated (wholebody_qp.hpp; 2.4x fewer
+  /// instructions per step on flat, same q̈, λ, τ to 1e-8 per step); false: eq. (18) with τ
+  /// variables. Default false for now: in the carry closed-loop gtest the reduced path ends
+  /// with the box dropped (hands-box 0.51 m) while eq. (18) holds it (0.19 m): the grasp is
+  /// sensitive to solution differences below the solver tolerance; not yet understood.
+  bool eliminate_torques = false;
   TaskWeights weights;
   TaskGains gains;
   DamperSettings dampers;

@@ -148,6 +148,7 @@ struct Controller::Impl {
     command.tau = Eigen::VectorXd::Zero(m.nj);
     q_int = r.q_half_sitting.tail(m.nj);
     v_int = Eigen::VectorXd::Zero(m.nj);
+    qdd_int = Eigen::VectorXd::Zero(m.nj);
     q_wbc = r.q_half_sitting;
     v_wbc = Eigen::VectorXd::Zero(m.nv);
     ref.posture = r.q_half_sitting;
@@ -327,7 +328,18 @@ struct Controller::Impl {
     }
   }
 
+  /// One physics step of the joint command from the last whole-body q̈ (semi-implicit Euler,
+  /// as the whole-body step's damper bounds assume: v grows by q̈ dt each physics step).
+  void integrate(double dt) {
+    v_int.noalias() += dt * qdd_int;
+    q_int.noalias() += dt * v_int;
+    q_int = q_int.cwiseMax(model.q_lower).cwiseMin(model.q_upper);
+    command.q_target = q_int;
+    command.v_target = v_int;
+  }
+
   void hold() {
+    qdd_int.setZero();
     v_int.setZero();
     command.q_target = q_int;
     command.v_target.setZero();
@@ -347,8 +359,15 @@ struct Controller::Impl {
     }
     ++step;
     if (snapshot.status == Status::Failed || snapshot.status == Status::Completed) return command;
-    if ((step - 1) % std::max(1, config.wbc_period_steps) != 0) return command;
-    const double dt = config.physics_dt * std::max(1, config.wbc_period_steps);
+    // Whole-body rate (the paper's HRP-2 runs its lower level at 200 Hz): the QP every N physics
+    // steps; in between, the joint command is integrated at the physics rate from the last q̈ so
+    // that the PD loop sees a smooth reference, not a staircase held for N steps.
+    const int n_wbc = std::max(1, config.wbc_period_steps);
+    if ((step - 1) % n_wbc != 0) {
+      integrate(config.physics_dt);
+      return command;
+    }
+    const double dt = config.physics_dt * n_wbc;
 
     // Fall: the base too low over the lowest current support (hands on a high plank or on an
     // object do not count: a crouched robot is not a fallen one).
@@ -369,7 +388,8 @@ struct Controller::Impl {
       hold();
       return command;
     }
-    if (!plan.valid || (step - 1) % std::max(1, config.preview_period_steps) == 0) replan(m, t);
+    // Once per preview period, at the first whole-body step of that period (N need not divide it).
+    if (!plan.valid || (step - 1) % std::max(1, config.preview_period_steps) < n_wbc) replan(m, t);
     if (snapshot.status == Status::Failed) return command;
 
     // References: the preview plan sample, the target stance's posture, the machine's contacts.
@@ -401,12 +421,8 @@ struct Controller::Impl {
     wbc_ring.push(ms_since(t0));
     if (r.status == qp::Status::Optimal) {
       consecutive_failures = 0;
-      const auto qdd = wbc.qdd().tail(model.nj);
-      v_int += dt * qdd;
-      q_int += dt * v_int;
-      q_int = q_int.cwiseMax(model.q_lower).cwiseMin(model.q_upper);
-      command.q_target = q_int;
-      command.v_target = v_int;
+      qdd_int = wbc.qdd().tail(model.nj);
+      integrate(config.physics_dt);
       command.tau = wbc.tau();
       snapshot.status = Status::Running;
     } else {
@@ -469,6 +485,7 @@ struct Controller::Impl {
   JointCommand command;
   Snapshot snapshot;
   Eigen::VectorXd q_int, v_int, q_wbc, v_wbc;
+  Eigen::VectorXd qdd_int;  ///< (nj) q̈ of the last whole-body step, integrated between steps
   TimingRing wbc_ring, preview_ring{4096};
   long step = 0;
   bool started = false;
@@ -523,6 +540,8 @@ Timings Controller::timings() const {
   t.preview_ms_median = impl_->preview_ring.median();
   t.wbc_cycles = impl_->wbc_ring.total();
   t.preview_replans = impl_->preview_ring.total();
+  t.wbc_ms_total = impl_->wbc_ring.sum();
+  t.preview_ms_total = impl_->preview_ring.sum();
   return t;
 }
 

@@ -119,6 +119,7 @@ struct Timings {
   double wbc_ms_median = 0.0, wbc_ms_p99 = 0.0;  ///< whole-body step (model + build + solve)
   double preview_ms_median = 0.0;                ///< preview replan
   std::size_t wbc_cycles = 0, preview_replans = 0;
+  double wbc_ms_total = 0.0, preview_ms_total = 0.0;  ///< sums over the run
 };
 
 /// Reply to a command applied between steps.

@@ -19,11 +19,14 @@ class TimingRing {
     next_ = (next_ + 1) % data_.size();
     if (size_ < data_.size()) ++size_;
     ++total_;
+    sum_ += ms;
   }
   /// Number of samples held (≤ capacity).
   std::size_t size() const { return size_; }
   /// Number of samples ever pushed.
   std::size_t total() const { return total_; }
+  /// Sum of every sample ever pushed (ms): with total(), the mean cost per cycle.
+  double sum() const { return sum_; }
   /// The p-quantile (p in [0, 1]) of the held samples, 0 when empty. Allocates: not for the cycle.
   double quantile(double p) const {
     if (size_ == 0) return 0.0;
@@ -34,11 +37,15 @@ class TimingRing {
   }
   /// Median of the held samples.
   double median() const { return quantile(0.5); }
-  void clear() { size_ = next_ = total_ = 0; }
+  void clear() {
+    size_ = next_ = total_ = 0;
+    sum_ = 0.0;
+  }
 
  private:
   std::vector<double> data_;
   std::size_t next_ = 0, size_ = 0, total_ = 0;
+  double sum_ = 0.0;
 };
 
 }  // namespace corniche::wholebody

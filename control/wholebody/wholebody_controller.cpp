@@ -54,6 +54,7 @@ void WholeBodyController::fill_dynamics() {
   in.tau_reg = config_.weights.torque_regularisation;
   in.qdd_reg = config_.weights.acceleration_regularisation;
   in.contact_damping = config_.gains.contact_kd;
+  in.eliminate_torques = config_.eliminate_torques;
 }
 
 void WholeBodyController::fill_contacts(const WholeBodyReference& ref) {

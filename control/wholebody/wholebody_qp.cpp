@@ -28,10 +28,12 @@ struct WholeBodyQp::Cache {
 namespace {
 
 qp::Dimensions max_dimensions(const WholeBodySizes& s) {
+  // The larger of the two formulations in each dimension: the full QP's variables and
+  // equalities, the reduced QP's torque-limit rows.
   qp::Dimensions d;
   d.n = s.nv + 6 + s.max_contacts * s.max_generators + (s.nv - 6);
   d.n_eq = s.nv + 6 + 6 * s.max_contacts;
-  d.n_ineq = s.max_dampers;
+  d.n_ineq = (s.nv - 6) + s.max_dampers;
   return d;
 }
 
@@ -59,6 +61,7 @@ WholeBodyQp::WholeBodyQp(const WholeBodySizes& sizes, const qp::Settings& settin
   in_.dampers.resize(static_cast<std::size_t>(sizes.max_dampers));
   for (auto& d : in_.dampers) d.J = Eigen::RowVectorXd::Zero(nv);
   x_ = Eigen::VectorXd::Zero(max_dimensions(sizes).n);
+  dyn_ = Eigen::MatrixXd::Zero(nv, max_dimensions(sizes).n);
 }
 
 WholeBodyQp::~WholeBodyQp() = default;
@@ -80,21 +83,24 @@ VariableLayout WholeBodyQp::make_layout() const {
   return L;
 }
 
-void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
-  const int nv = L.nv, na = L.n_tau, no = L.n_object, nacc = L.n_accel();
-  p.H.setZero();
-  p.g.setZero();
-  p.A_eq.setZero();
-  p.b_eq.setZero();
+void WholeBodyQp::contact_force_columns(const VariableLayout& L,
+                                        Eigen::Ref<Eigen::MatrixXd> dyn) const {
+  // The robot dynamics' λ columns: M q̈ + h = Sᵀτ + Σ Jᵀ W λ, so −Jᵀ W on the left.
+  for (int c = 0; c < L.n_contacts; ++c) {
+    const ContactInput& ci = in_.contacts[static_cast<std::size_t>(c)];
+    const int off = L.lambda_offset[static_cast<std::size_t>(c)];
+    const int ng = L.lambda_size[static_cast<std::size_t>(c)];
+    dyn.middleCols(off, ng).noalias() = -ci.J.transpose() * ci.W.leftCols(ng);
+  }
+}
 
-  // Robot dynamics (eq. 19, first block row): M q̈ − Σ Jᵀ W λ − Sᵀ τ = −h.
-  p.A_eq.topLeftCorner(nv, nv) = in_.M;
-  p.A_eq.block(6, L.tau(), na, na).diagonal().setConstant(-1.0);
-  p.b_eq.head(nv) = -in_.h;
+void WholeBodyQp::assemble_shared(const VariableLayout& L, qp::Problem& p, int row0,
+                                  int object_row) const {
+  const int nv = L.nv, no = L.n_object, nacc = L.n_accel();
   // Object dynamics (eq. 19, second block row): M_o q̈_o + Σ J_oᵀ W λ = −h_o (reaction forces).
   if (no > 0) {
-    p.A_eq.block(nv, nv, 6, 6) = in_.M_object;
-    p.b_eq.segment(nv, 6) = -in_.h_object;
+    p.A_eq.block(object_row, nv, 6, 6) = in_.M_object;
+    p.b_eq.segment(object_row, 6) = -in_.h_object;
   }
   const double kd = in_.contact_damping;
   for (int c = 0; c < L.n_contacts; ++c) {
@@ -102,19 +108,16 @@ void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
     const int off = L.lambda_offset[static_cast<std::size_t>(c)];
     const int ng = L.lambda_size[static_cast<std::size_t>(c)];
     const auto W = ci.W.leftCols(ng);
-    p.A_eq.block(0, off, nv, ng).noalias() = -ci.J.transpose() * W;
     // Non-sliding contact acceleration (eqs. 20–21), 6 rows per contact.
-    const int r = nacc + 6 * c;
+    const int r = row0 + 6 * c;
     p.A_eq.block(r, 0, 6, nv) = ci.J;
     p.b_eq.segment(r, 6) = -ci.Jdot_v - kd * ci.twist;
     if (ci.on_object && no > 0) {
-      p.A_eq.block(nv, off, 6, ng).noalias() = ci.J_object.transpose() * W;
+      p.A_eq.block(object_row, off, 6, ng).noalias() = ci.J_object.transpose() * W;
       p.A_eq.block(r, nv, 6, 6) = -ci.J_object;
       p.b_eq.segment(r, 6) += ci.Jdot_v_object + kd * ci.twist_object;
     }
     // Force task on the contact's total normal force, and per-contact force weight.
-    const int base = L.lambda();
-    (void)base;
     if (ci.normal_force_weight > 0.0) {
       const auto nrow = W.row(2);
       p.H.block(off, off, ng, ng).noalias() += ci.normal_force_weight * nrow.transpose() * nrow;
@@ -137,9 +140,8 @@ void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
   p.g.head(nv) -= in_.posture_weight.cwiseProduct(in_.posture_rhs);
   if (no > 0) p.H.diagonal().segment(nv, 6).array() += in_.object_acc_weight + in_.qdd_reg;
   p.H.diagonal().segment(L.lambda(), L.n_lambda).array() += in_.lambda_reg;
-  p.H.diagonal().segment(L.tau(), na).array() += in_.tau_reg;
 
-  // Bounds: joint-limit dampers on q̈, free object, λ ≥ 0, torque limits.
+  // Bounds: joint-limit dampers on q̈, free object, λ ≥ 0.
   p.lb.head(nv) = in_.qdd_lo;
   p.ub.head(nv) = in_.qdd_hi;
   if (no > 0) {
@@ -148,6 +150,23 @@ void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
   }
   p.lb.segment(L.lambda(), L.n_lambda).setZero();
   p.ub.segment(L.lambda(), L.n_lambda).setConstant(kInf);
+}
+
+void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
+  const int nv = L.nv, na = L.n_tau, nacc = L.n_accel();
+  p.H.setZero();
+  p.g.setZero();
+  p.A_eq.setZero();
+  p.b_eq.setZero();
+
+  // Robot dynamics (eq. 19, first block row): M q̈ − Σ Jᵀ W λ − Sᵀ τ = −h.
+  p.A_eq.topLeftCorner(nv, nv) = in_.M;
+  contact_force_columns(L, p.A_eq.topRows(nv));
+  p.A_eq.block(6, L.tau(), na, na).diagonal().setConstant(-1.0);
+  p.b_eq.head(nv) = -in_.h;
+  assemble_shared(L, p, nacc, nv);
+  // τ: regularisation and limits as simple bounds.
+  p.H.diagonal().segment(L.tau(), na).array() += in_.tau_reg;
   p.lb.segment(L.tau(), na) = -in_.tau_max;
   p.ub.segment(L.tau(), na) = in_.tau_max;
 
@@ -164,24 +183,85 @@ void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
   }
 }
 
+void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
+  const int nv = L.nv, na = L.n_tau, ny = L.tau();
+  p.H.setZero();
+  p.g.setZero();
+  p.A_eq.setZero();
+  p.b_eq.setZero();
+  p.A.setZero();
+
+  // The robot dynamics M q̈ − Σ Jᵀ W λ + h = Sᵀ τ, rows [base; joints]: the 6 base rows are the
+  // equalities (no actuation there), the joint rows *define* τ = D_a y + h_a.
+  auto D = dyn_.leftCols(ny);
+  D.setZero();
+  D.leftCols(nv) = in_.M;
+  contact_force_columns(L, D);
+  p.A_eq.topRows(6) = D.topRows(6);
+  p.b_eq.head(6) = -in_.h.head(6);
+  assemble_shared(L, p, 6 + L.n_object, 6);
+
+  // Torque limits −τ_max ≤ D_a y + h_a ≤ τ_max as general rows 0..na−1.
+  const auto Da = D.bottomRows(na);
+  const auto ha = in_.h.tail(na);
+  p.A.topRows(na) = Da;
+  p.l.head(na) = -in_.tau_max - ha;
+  p.u.head(na) = in_.tau_max - ha;
+  // τ regularisation ½ ρ ‖D_a y + h_a‖²: H += ρ D_aᵀ D_a (lower triangle, mirrored), g += ρ D_aᵀ
+  // h_a.
+  if (in_.tau_reg > 0.0 && na > 0) {
+    p.H.selfadjointView<Eigen::Lower>().rankUpdate(Da.transpose(), in_.tau_reg);
+    p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
+    p.g.noalias() += in_.tau_reg * (Da.transpose() * ha);
+  }
+  // Collision velocity dampers after the torque rows (inactive rows left free).
+  for (int k = 0; k < static_cast<int>(p.A.rows()) - na; ++k) {
+    if (k < in_.n_dampers) {
+      p.A.row(na + k).head(nv) = in_.dampers[static_cast<std::size_t>(k)].J;
+      p.l(na + k) = in_.dampers[static_cast<std::size_t>(k)].lower;
+    } else {
+      p.l(na + k) = -kInf;
+    }
+    p.u(na + k) = kInf;
+  }
+}
+
 qp::Result WholeBodyQp::solve() {
   const VariableLayout L = make_layout();
+  const bool reduced = in_.eliminate_torques;
   qp::Dimensions d;
-  d.n = L.n();
-  d.n_eq = L.nv + L.n_object + 6 * L.n_contacts;
-  d.n_ineq = sizes_.max_dampers;
+  if (reduced) {
+    d.n = L.tau();
+    d.n_eq = 6 + L.n_object + 6 * L.n_contacts;
+    d.n_ineq = L.n_tau + sizes_.max_dampers;
+  } else {
+    d.n = L.n();
+    d.n_eq = L.nv + L.n_object + 6 * L.n_contacts;
+    d.n_ineq = sizes_.max_dampers;
+  }
   qp::Problem* p = cache_->get(d);
-  const bool changed = p != problem_ || problem_layout_.n_object != L.n_object ||
-                       problem_layout_.n_contacts != L.n_contacts ||
-                       problem_layout_.lambda_size != L.lambda_size;
+  const bool changed =
+      p != problem_ || reduced != problem_reduced_ || problem_layout_.n_object != L.n_object ||
+      problem_layout_.n_contacts != L.n_contacts || problem_layout_.lambda_size != L.lambda_size;
   if (changed) solver_.reset_working_set();
   problem_ = p;
   problem_layout_ = L;
-  assemble(L, *p);
+  problem_reduced_ = reduced;
+  if (reduced)
+    assemble_reduced(L, *p);
+  else
+    assemble(L, *p);
   const qp::Result r = solver_.solve(*p);
   if (r.status == qp::Status::Optimal) {
     layout_ = L;
-    x_.head(L.n()) = solver_.x();
+    if (reduced) {
+      const int ny = L.tau(), na = L.n_tau;
+      x_.head(ny) = solver_.x();
+      x_.segment(ny, na).noalias() = p->A.topRows(na) * x_.head(ny);
+      x_.segment(ny, na) += in_.h.tail(na);
+    } else {
+      x_.head(L.n()) = solver_.x();
+    }
   }
   return r;
 }
@@ -199,6 +279,11 @@ Vector6d WholeBodyQp::contact_wrench(int i) const {
 
 const char* WholeBodyQp::describe_equality(int r) const {
   const auto& L = problem_layout_;
+  if (problem_reduced_) {
+    if (r < 6) return "floating-base dynamics (eq. 19)";
+    if (r < 6 + L.n_object) return "object dynamics (eq. 19)";
+    return "non-sliding contact (eqs. 20-21)";
+  }
   if (r < 6) return "floating-base dynamics (eq. 19)";
   if (r < L.nv) return "joint dynamics (eq. 19)";
   if (r < L.n_accel()) return "object dynamics (eq. 19)";

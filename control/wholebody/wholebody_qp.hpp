@@ -10,6 +10,14 @@
 //   rows       collision velocity dampers  n_dᵀ (J q̈ + J̇ v) ≥ a_min
 //   cost       Σ_tasks ‖diag(√w) (J_t q̈ − a*_t)‖² + posture + force tasks + regularisation
 //
+// Two formulations of the same problem (WholeBodyInput::eliminate_torques):
+//   reduced (default)  τ = (M q̈ + h − Σ Jᵀ W λ)_joints is affine in (q̈, λ): τ is not a variable;
+//                      only the 6 floating-base rows of eq. (19) stay equalities, the torque
+//                      limits become the rows −τ_max ≤ τ(q̈, λ) ≤ τ_max, the τ regularisation
+//                      the quadratic term of τ(q̈, λ). τ is computed after the solve.
+//   full               x = [q̈_r, q̈_o, λ, τ] exactly as eq. (18) (the reference path).
+// Both have the same minimiser; the reduced QP has nv − 6 fewer variables and equalities.
+//
 // Generalized velocities follow the model's convention: the first 6 entries are the floating
 // base, the remaining nv − 6 are the actuated joints (S = [0 I]).
 #pragma once
@@ -78,6 +86,8 @@ struct WholeBodyInput {
   int n_dampers = 0;
   double lambda_reg = 1e-6, tau_reg = 1e-7, qdd_reg = 1e-6;  ///< regularisation weights
   double contact_damping = 20.0;  ///< 1/s: non-sliding rows ask for J q̈ + J̇ v = −k_d J v
+  /// true: τ eliminated (the reduced QP, see the header); false: eq. (18) with τ variables.
+  bool eliminate_torques = true;
 };
 
 /// Sizes the QP is built for.
@@ -105,9 +115,11 @@ class WholeBodyQp {
   /// they keep the last successful solution. Never throws.
   qp::Result solve();
 
-  /// Layout of the last successful solution (x(), qdd(), tau(), contact_wrench()).
+  /// Layout of the last successful solution (x(), qdd(), tau(), contact_wrench()); always that
+  /// of eq. (18), τ included, whichever formulation was solved.
   const VariableLayout& layout() const { return layout_; }
-  /// The last assembled problem (for tests and failure reports).
+  /// The last assembled problem (for tests and failure reports): the reduced QP on
+  /// [q̈_r, q̈_o, λ] (layout().tau() variables) or the full one, as last solved.
   const qp::Problem& problem() const;
   /// Full solution x of the last successful solve (layout().n()).
   const Eigen::VectorXd& x() const { return x_; }
@@ -127,6 +139,13 @@ class WholeBodyQp {
  private:
   VariableLayout make_layout() const;
   void assemble(const VariableLayout& L, qp::Problem& p) const;
+  void assemble_reduced(const VariableLayout& L, qp::Problem& p);  // uses dyn_
+  // The parts both formulations share, on the variables [q̈_r, q̈_o, λ] (the first
+  // L.tau() entries of either): costs, bounds, non-sliding rows from equality row `row0`, the
+  // object's dynamics rows at `object_row` and the contact forces' columns −Jᵀ W in the robot
+  // dynamics rows written to `dyn` (nv x L.tau(), the robot dynamics' λ part).
+  void assemble_shared(const VariableLayout& L, qp::Problem& p, int row0, int object_row) const;
+  void contact_force_columns(const VariableLayout& L, Eigen::Ref<Eigen::MatrixXd> dyn) const;
 
   WholeBodySizes sizes_;
   WholeBodyInput in_;
@@ -136,7 +155,9 @@ class WholeBodyQp {
   std::unique_ptr<Cache> cache_;
   qp::Problem* problem_ = nullptr;
   VariableLayout problem_layout_;  // layout of *problem_
-  Eigen::VectorXd x_;              // (max n) last successful solution
+  bool problem_reduced_ = false;   // *problem_ is the reduced QP
+  Eigen::MatrixXd dyn_;  // (nv x max n) robot dynamics [M, 0, −Jᵀ W] of the reduced QP
+  Eigen::VectorXd x_;    // (max n) last successful solution
 };
 
 }  // namespace corniche::wholebody

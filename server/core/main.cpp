@@ -80,6 +80,12 @@ int main(int argc, char** argv) {
   app.add_option("--controller", controller, "wholebody | hold (hold the initial posture)")
       ->check(CLI::IsMember({"wholebody", "hold"}))
       ->capture_default_str();
+  int wbc_period = wholebody::ControllerConfig{}.wbc_period_steps;
+  app.add_option("--wbc-period", wbc_period,
+                 "whole-body QP every N physics steps (the joint command is integrated at the "
+                 "physics rate in between; a replay needs the same N)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   app.add_flag("--no-joint-states", no_joint_states, "do not publish rt/joint_states");
   app.add_option("--assets", assets, "assets folder (scenes/<name>.yaml)")->capture_default_str();
   app.add_option("--web-root", web_root, "folder served over HTTP")->capture_default_str();
@@ -149,6 +155,7 @@ int main(int argc, char** argv) {
     spec.robot = robot;
     spec.brain = controller == "hold" ? core::BrainKind::Hold : core::BrainKind::Wholebody;
     spec.assets_dir = assets;
+    spec.controller.wbc_period_steps = wbc_period;
     // the journal names the resolved scene file, so a replay does not depend on the folder
     core::Loop loop(cfg, core::make_world_factory(spec),
                     core::resolve_scene(scene, spec.assets_dir));

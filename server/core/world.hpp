@@ -85,6 +85,7 @@ struct BrainStatus {
 /// Timing figures of the controller, ms (zero when it has none).
 struct BrainTimings {
   double wbc_ms_median = 0.0, wbc_ms_p99 = 0.0, preview_ms_median = 0.0;
+  double wbc_ms_total = 0.0, preview_ms_total = 0.0;  ///< sums over the run (time split)
 };
 
 /// The controller side of a world.

@@ -39,7 +39,7 @@ WorldFactory make_world_factory(WorldSpec spec) {
     w.scene = scene;
     w.plant = std::make_unique<BulletPlant>(*robot, *scene, spec.sim);
     if (spec.brain == BrainKind::Wholebody) {
-      w.brain = std::make_unique<WholebodyBrain>(*robot, scene);
+      w.brain = std::make_unique<WholebodyBrain>(*robot, scene, spec.controller);
     } else {
       w.brain = std::make_unique<HoldBrain>(scene, surfaces);
     }

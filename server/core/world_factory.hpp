@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "control/wholebody/config.hpp"
 #include "server/core/world.hpp"
 #include "server/sim/world.hpp"
 
@@ -21,6 +22,7 @@ struct WorldSpec {
   BrainKind brain = BrainKind::Wholebody;
   std::filesystem::path assets_dir;  ///< where `scenes/<name>.yaml` are looked up
   sim::WorldOptions sim;
+  wholebody::ControllerConfig controller;  ///< the whole-body brain's configuration (rates, ...)
 };
 
 /// The scene file for `name_or_file`: an existing file as is, else

@@ -213,3 +213,113 @@ TEST_F(Mistral, CentroidalMomentumAndItsRateMatchFiniteDifferences) {
   EXPECT_LT((hdot - hdot_fd).norm(), 1e-5 * (1.0 + hdot.norm())) << hdot.transpose() << "\n"
                                                                  << hdot_fd.transpose();
 }
+
+namespace {
+
+// One whole-body step of `config` with τ eliminated and the same step with eq. (18)'s τ
+// variables (the reference formulation, an independently assembled QP): q̈, q̈_o, λ and τ agree.
+void expect_formulations_agree(const cm::RobotDescription& robot, cw::ControllerConfig config,
+                               const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                               const cw::WholeBodyReference& ref, int* saturated = nullptr) {
+  config.eliminate_torques = true;
+  cw::WholeBodyController reduced(robot.model, robot, config);
+  config.eliminate_torques = false;
+  cw::WholeBodyController full(robot.model, robot, config);
+  const auto rr = reduced.step(q, v, ref, 5e-3);
+  const auto rf = full.step(q, v, ref, 5e-3);
+  ASSERT_EQ(rr.status, corniche::qp::Status::Optimal) << rr.message;
+  ASSERT_EQ(rf.status, corniche::qp::Status::Optimal) << rf.message;
+  // The reduced QP really is smaller: no τ variable, 6 dynamics equalities instead of nv.
+  const auto& L = full.qp().layout();
+  EXPECT_EQ(reduced.qp().problem().dimensions().n, L.n() - L.n_tau);
+  EXPECT_EQ(full.qp().problem().dimensions().n, L.n());
+  EXPECT_EQ(full.qp().problem().dimensions().n_eq - reduced.qp().problem().dimensions().n_eq,
+            L.n_tau);
+  const auto close = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b, const char* what) {
+    ASSERT_EQ(a.size(), b.size()) << what;
+    if (a.size() == 0) return;
+    EXPECT_LT((a - b).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + b.lpNorm<Eigen::Infinity>()))
+        << what << ": reduced " << a.transpose() << "\nfull " << b.transpose();
+  };
+  close(reduced.qdd(), full.qdd(), "qdd");
+  close(reduced.qdd_object(), full.qdd_object(), "qdd_object");
+  close(reduced.qp().x().segment(L.lambda(), L.n_lambda),
+        full.qp().x().segment(L.lambda(), L.n_lambda), "lambda");
+  close(reduced.tau(), full.tau(), "tau");
+  for (int c = 0; c < L.n_contacts; ++c)
+    close(reduced.contact_wrench(c), full.contact_wrench(c), "contact wrench");
+  if (saturated != nullptr) {
+    *saturated = 0;
+    for (int j = 0; j < robot.model.nj; ++j)
+      *saturated += std::abs(full.tau()(j)) > robot.model.tau_max(j) - 1e-6 ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+// The reduced QP (τ eliminated, torque limits as rows on (q̈, λ)) against eq. (18) in full on
+// several states: standing still; one sole with joint velocities and a swing target; torque
+// limits lowered so that some are active; both soles and both palms squeezing a held box
+// (reciprocal contacts, object dynamics, force tasks).
+TEST_F(Mistral, ReducedAndFullFormulationsAgree) {
+  const cm::Model& m = robot->model;
+  const Eigen::VectorXd q0 = robot->q_half_sitting;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  const cw::ControllerConfig config;
+  {
+    SCOPED_TRACE("standing");
+    expect_formulations_agree(*robot, config, q0, v, standing_reference(q0));
+  }
+  Eigen::VectorXd q = q0;
+  for (int j = 0; j < m.nj; ++j) q(7 + j) += 0.02 * std::sin(1.0 + j);
+  for (int j = 0; j < m.nj; ++j) v(6 + j) = 0.1 * std::cos(2.0 + j);
+  {
+    SCOPED_TRACE("one sole, swing target, moving joints");
+    auto ref = standing_reference(q);
+    ref.com += Eigen::Vector3d(0.02, 0.03, -0.01);
+    ref.n_contacts = 1;
+    ref.n_targets = 1;
+    ref.targets[0].frame = robot->contacts[1].frame_id;
+    ref.targets[0].position = Eigen::Vector3d(0.05, -0.09, 0.05);
+    ref.targets[0].position_weight = 20.0;
+    ref.targets[0].orientation_weight = 150.0;
+    expect_formulations_agree(*robot, config, q, v, ref);
+  }
+  {
+    SCOPED_TRACE("torque limits active");
+    cm::RobotDescription weak = *robot;
+    weak.model.tau_max *= 0.05;
+    auto ref = standing_reference(q);
+    ref.com += Eigen::Vector3d(0.05, 0.0, -0.05);
+    int saturated = 0;
+    expect_formulations_agree(weak, config, q, v, ref, &saturated);
+    EXPECT_GT(saturated, 0) << "no torque limit active: the case tests nothing";
+  }
+  {
+    SCOPED_TRACE("holding a box between the palms");
+    cm::Data d(m);
+    cm::forwardKinematics(m, d, q);
+    cm::updateFramePlacements(m, d);
+    auto ref = standing_reference(q);
+    const cm::SE3& Xl = d.X_world_frame[static_cast<std::size_t>(robot->contacts[2].frame_id)];
+    const cm::SE3& Xr = d.X_world_frame[static_cast<std::size_t>(robot->contacts[3].frame_id)];
+    ref.has_object = true;
+    ref.object.mass = 2.0;
+    ref.object.inertia = Eigen::Vector3d(0.02, 0.03, 0.04).asDiagonal();
+    ref.object.position = 0.5 * (Xl.p + Xr.p);
+    ref.object.velocity = Eigen::Vector3d(0.01, 0.0, 0.02);
+    ref.object.angular_velocity = Eigen::Vector3d(0.0, 0.1, 0.05);
+    ref.n_contacts = 4;
+    for (int c = 2; c < 4; ++c) {
+      const cm::SE3& X = c == 2 ? Xl : Xr;
+      auto& a = ref.contacts[static_cast<std::size_t>(c)];
+      a.surface = c;
+      a.friction = 0.7;
+      a.on_object = true;
+      a.X_object_contact = cm::SE3{X.R, X.p - ref.object.position};  // object axes = world
+      a.normal_force_target = 45.0;
+      a.normal_force_weight = 1e-3;
+    }
+    expect_formulations_agree(*robot, config, q, v, ref);
+  }
+}
