@@ -137,8 +137,19 @@ std::string Schedule::check() const {
              " edges";
     if (!(c.friction >= 0.0)) return "contact '" + c.name + "' friction must be >= 0";
   }
-  for (const MassChange& m : mass_changes)
-    if (!(m.mass > 0.0) || !m.position.allFinite()) return "mass change must have mass > 0";
+  // Releases take away what pickups added: the model mass must stay > 0 in time order.
+  std::vector<const MassChange*> by_time;
+  for (const MassChange& m : mass_changes) {
+    if (!(m.mass != 0.0) || !std::isfinite(m.mass) || !std::isfinite(m.time) ||
+        !m.position.allFinite())
+      return "mass change must have a finite mass != 0, time and position";
+    by_time.push_back(&m);
+  }
+  std::stable_sort(by_time.begin(), by_time.end(),
+                   [](const MassChange* a, const MassChange* b) { return a->time < b->time; });
+  double total = robot_mass;
+  for (const MassChange* m : by_time)
+    if ((total += m->mass) <= 0.0) return "a mass change (release) leaves the model mass <= 0";
   for (const ExternalWrench& e : external)
     if (e.profile.empty() || !(e.end >= e.begin)) return "external wrench needs a profile";
   if (com_reference.points.empty()) return "no CoM reference";

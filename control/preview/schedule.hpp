@@ -51,11 +51,12 @@ struct ExternalWrench {
   void at(double t, Eigen::Vector3d& force, Eigen::Vector3d& moment) const;
 };
 
-/// A mass joining the reduced model at `time` (object pickup, Section IV, third approach).
-/// The object is taken at rest at `position`: m r jumps by mass·position, m ṙ and L are kept.
+/// A mass joining the reduced model at `time` (object pickup, Section IV, third approach), or
+/// leaving it (mass < 0: the object put down). The object is taken or left at rest at
+/// `position`: m r jumps by mass·position, m ṙ and L are kept.
 struct MassChange {
   double time = 0.0;
-  double mass = 0.0;                                   ///< kg, > 0
+  double mass = 0.0;  ///< kg, ≠ 0 (< 0: a release); the model mass stays > 0 at all times
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< (3) object CoM, world
 };
 

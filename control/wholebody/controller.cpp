@@ -187,6 +187,12 @@ struct Controller::Impl {
     q.head<3>() = scene.robot.base.position;
     q.segment<4>(3) = scene.robot.base.orientation.coeffs();
     std::vector<stance::Pickup> pickups;
+    struct Release {
+      std::size_t stance;
+      double mass;
+      Eigen::Vector3d position;  ///< (3) the object put down, world
+    };
+    std::vector<Release> releases;
     const scene::Object* held = nullptr;
     int grasp = -1;
     Eigen::Isometry3d F = Eigen::Isometry3d::Identity(), F_grasp = F;
@@ -222,6 +228,12 @@ struct Controller::Impl {
                                          : object_now[static_cast<std::size_t>(o)];
         goal.valid = true;
         goal.X_world_object = model::SE3{Xg.linear(), Xg.translation()};
+        // The machine lets go of the object on reaching the stance before the one that opens a
+        // hand: from then on the preview's model is the robot alone again (Section IV).
+        if (static_cast<int>(i) > grasp && i + 1 < st.size() &&
+            count_on(st[i + 1], held->name) < 2 &&
+            (releases.empty() || static_cast<int>(releases.back().stance) < grasp))
+          releases.push_back({i, held->mass, Xg.translation()});
       }
       if (i < from && postures[i].size() == model.nq) {
         q = postures[i];
@@ -284,6 +296,8 @@ struct Controller::Impl {
     preview::ScheduleOptions sopt;
     if (!pickups.empty()) sopt.path_tolerance = 0.0;
     schedule = preview::make_schedule(seq, model.total_mass, scene.gravity, pickups, sopt);
+    for (const Release& r : releases)
+      schedule.mass_changes.push_back({seq.times[r.stance], -r.mass, r.position});
     const std::string why = schedule.check();
     if (!why.empty()) throw std::runtime_error(scene.name + ": preview schedule: " + why);
   }

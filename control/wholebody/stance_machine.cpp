@@ -26,12 +26,44 @@ constexpr double kAboveDepth = 0.12;
 constexpr double kAboveClearance = 0.08;
 constexpr double kAboveRiseFraction = 0.35;
 constexpr double kAboveSwingFraction = 0.7;
+// A released contact that the next transition does not make again (the corniche hand leaving
+// the plank) withdraws kRetreatHeight along the surface normal over kRetreatTime, then stays
+// there relative to the base: left to the posture task alone, the released palm was pulled down
+// into the plank (100-170 N measured, up to 150 N sideways, none of it planned) and the soles
+// slid under that load.
+constexpr double kRetreatHeight = 0.1;  // m
+constexpr double kRetreatTime = 0.6;    // s
 
 }  // namespace
 
 StanceMachine::StanceMachine(const model::RobotDescription& robot, const scene::Scene& scene,
                              const ControllerConfig& config)
-    : robot_(robot), scene_(scene), config_(config), X_object_contact_(robot.contacts.size()) {}
+    : robot_(robot),
+      scene_(scene),
+      config_(config),
+      X_object_contact_(robot.contacts.size()),
+      retreats_(robot.contacts.size()) {}
+
+namespace {
+
+model::SE3 base_pose(const MeasuredState& m) {
+  const Eigen::Quaterniond q(m.q(6), m.q(3), m.q(4), m.q(5));
+  return model::SE3{q.normalized().toRotationMatrix(), m.q.head<3>()};
+}
+
+}  // namespace
+
+void StanceMachine::start_retreat(int surface, const Eigen::Vector3d& normal, double t,
+                                  const MeasuredState& m, const model::Data& d) {
+  if (surface < 0 || surface >= static_cast<int>(retreats_.size())) return;
+  Retreat& r = retreats_[static_cast<std::size_t>(surface)];
+  const model::SE3 B = base_pose(m);
+  const int f = robot_.contacts[static_cast<std::size_t>(surface)].frame_id;
+  r.active = true;
+  r.start = t;
+  r.X_base_link = B.inverse() * d.X_world_frame[static_cast<std::size_t>(f)];
+  r.normal_base = B.R.transpose() * normal;
+}
 
 int StanceMachine::object_index(const std::string& name) const {
   for (std::size_t i = 0; i < scene_.objects.size(); ++i)
@@ -50,6 +82,7 @@ void StanceMachine::start(const stance::StanceSequence& seq,
   held_ = -1;
   begun_ = false;
   restart_ = false;
+  for (auto& r : retreats_) r.active = false;
   s_.transition = 0;
   s_.phase = seq.stances.size() > 1 ? Phase::Support : Phase::Standing;
   swing_ready_ = false;
@@ -93,6 +126,7 @@ void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
     const int surface =
         (*surfaces_)[static_cast<std::size_t>(nu + 1)][static_cast<std::size_t>(tr.moving_contact)];
     const int f = robot_.contacts[static_cast<std::size_t>(surface)].frame_id;
+    retreats_[static_cast<std::size_t>(surface)].active = false;  // the swing takes the link
     const Eigen::Vector3d p = d.X_world_frame[static_cast<std::size_t>(f)].p;
     const stance::Contact& c = seq_->stances[static_cast<std::size_t>(nu + 1)]
                                    .contacts[static_cast<std::size_t>(tr.moving_contact)];
@@ -183,6 +217,26 @@ void StanceMachine::advance(double t, const MeasuredState& m, const model::Data&
       }
     }
     if (t < tr.end || (make && !made_)) return;
+    // A released contact that the next transition does not make again withdraws from its
+    // surface (kRetreatHeight).
+    if (tr.kind == stance::TransitionKind::Move && tr.move == stance::MoveKind::Release &&
+        tr.moving_contact >= 0) {
+      const int surface =
+          (*surfaces_)[static_cast<std::size_t>(nu)][static_cast<std::size_t>(tr.moving_contact)];
+      bool remade = false;
+      if (nu + 1 < last) {
+        const stance::Transition& nx = seq_->transitions[static_cast<std::size_t>(nu + 1)];
+        remade = nx.kind == stance::TransitionKind::Move && nx.move == stance::MoveKind::Make &&
+                 (*surfaces_)[static_cast<std::size_t>(nu + 2)]
+                             [static_cast<std::size_t>(nx.moving_contact)] == surface;
+      }
+      if (!remade)
+        start_retreat(surface,
+                      seq_->stances[static_cast<std::size_t>(nu)]
+                          .contacts[static_cast<std::size_t>(tr.moving_contact)]
+                          .normal(),
+                      t, m, d);
+    }
     // Transition complete: grasp bookkeeping (robot ↔ robot + object switch, Section IV).
     const stance::Stance& next = seq_->stances[static_cast<std::size_t>(nu + 1)];
     int grasp_object = -1, grasp_count = 0;
@@ -319,6 +373,29 @@ void StanceMachine::fill(double t, const MeasuredState& m, const model::Data& d,
     }
   }
   (void)d;
+  // Withdrawn links: along the normal from the release pose over retreat_time (smooth cubic),
+  // then held there relative to the base (the body walks on, the link goes with it).
+  const model::SE3 B = base_pose(m);
+  for (std::size_t i = 0; i < retreats_.size(); ++i) {
+    const Retreat& r = retreats_[i];
+    if (!r.active || ref.n_targets >= kMaxFrameTargets) continue;
+    bool in_use = false;  // a contact again (the retreat is cancelled at its swing start anyway)
+    for (int k = 0; k < ref.n_contacts; ++k)
+      in_use = in_use || ref.contacts[static_cast<std::size_t>(k)].surface == static_cast<int>(i);
+    if (in_use) continue;
+    const double T = kRetreatTime;
+    const double u = std::clamp((t - r.start) / T, 0.0, 1.0);
+    const Eigen::Vector3d n = B.R * r.normal_base;
+    const model::SE3 X = B * r.X_base_link;
+    FrameTarget& ft = ref.targets[static_cast<std::size_t>(ref.n_targets++)];
+    ft.frame = robot_.contacts[i].frame_id;
+    ft.position = X.p + n * (kRetreatHeight * u * u * (3.0 - 2.0 * u));
+    ft.velocity = n * (kRetreatHeight * 6.0 * u * (1.0 - u) / T);
+    ft.acceleration = n * (u < 1.0 ? kRetreatHeight * (6.0 - 12.0 * u) / (T * T) : 0.0);
+    ft.rotation = X.R;
+    ft.position_weight = w.target_position;
+    ft.orientation_weight = w.target_orientation;
+  }
   // Held object: both palms move it (rigidly, through the reciprocal contacts) from its pose at
   // the transition start to the goal of the target stance, with a smooth (quintic) timing.
   const int goal_stance = std::min(nu + 1, last);

@@ -12,6 +12,8 @@
 //   fails the run. A link starting well below its target surface (a hand onto the corniche
 //   plank) rises along the normal, moves across and comes down onto it instead of eq. (16);
 //   the orientation turns from the link's to the target's over the swing.
+// - a released contact that the next transition does not make again (a hand leaving its
+//   support for good) withdraws along its surface normal and then moves with the base.
 // Contacts on an object (grasps) become reciprocal contacts of the QP once every grasp contact
 // of the stance is made (the robot + object switch of Section IV).
 #pragma once
@@ -84,6 +86,8 @@ class StanceMachine {
   bool contact_measured(int surface, const MeasuredState& m) const;
   model::SE3 contact_target(const stance::Contact& c, const MeasuredState& m) const;
   int object_index(const std::string& name) const;
+  void start_retreat(int surface, const Eigen::Vector3d& normal, double t, const MeasuredState& m,
+                     const model::Data& d);
 
   const model::RobotDescription& robot_;
   const scene::Scene& scene_;
@@ -109,6 +113,15 @@ class StanceMachine {
   int held_ = -1;
   std::vector<model::SE3> X_object_contact_;  ///< per robot surface, fixed at grasp
   const std::vector<ObjectGoal>* goals_ = nullptr;
+  // Withdrawal of released contacts that are not made again at once (per robot surface): the
+  // link pose at the release in the base frame, the surface normal in the base frame, the start.
+  struct Retreat {
+    bool active = false;
+    double start = 0.0;
+    model::SE3 X_base_link;
+    Eigen::Vector3d normal_base = Eigen::Vector3d::UnitZ();
+  };
+  std::vector<Retreat> retreats_;
   model::SE3 X_object_measured_;  ///< held object at the last advance()
   model::SE3 X_object_from_;      ///< held object at the start of the transition
 };

@@ -10,6 +10,7 @@
 
 #include "control/model/data.hpp"
 #include "control/model/kinematics.hpp"
+#include "control/preview/plan.hpp"
 #include "control/scene/parse.hpp"
 #include "tests/closed_loop/run_scene.hpp"
 
@@ -59,7 +60,6 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
     if (robot.contacts[i].name == "right_hand") rh = robot.contacts[i].frame_id;
   }
   cm::Data d(robot.model);
-  const double z0 = world.q()(2);
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
     const auto& cmd = c.update(m, world.time());
@@ -79,7 +79,7 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
           s.target_stance, s.com_measured.x(), s.com_measured.y(), s.com_measured.z(),
           s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), box.x(), box.y(), box.z(),
           s.holding_object, s.failure.c_str());
-    if (world.q()(2) < z0 - 0.35 + 0.0) r.fell = world.q()(2) < 0.4;
+    cl::check_fall(world, robot, s, r);
     cl::account_step(world, robot, s, r);
     if (s.holding_object >= 0) {
       if (out.picked_at_stance < 0) out.picked_at_stance = s.stance_index;
@@ -99,7 +99,7 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
     }
     if (s.status == cw::Status::Failed || r.fell) {
       r.failed = true;
-      r.failure = s.failure;
+      r.failure = r.fell ? r.fall_reason : s.failure;
       break;
     }
   }
@@ -177,7 +177,8 @@ TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
   cl::measure(world, robot, m);
   c.reset(m);
   const double z0 = world.objects()[0].pose.translation().z();
-  double z_held_max = -1.0, t_picked = -1.0;
+  double z_held_max = -1.0, t_picked = -1.0, mass_held = 0.0, mass_after = 0.0;
+  cl::RunResult fall;  // the fall check (base height, only planned contacts)
   bool released = false;
   const bool debug = std::getenv("CL_DEBUG") != nullptr;
   while (world.time() < 40.0) {
@@ -245,8 +246,16 @@ TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
       }
     }
     ASSERT_NE(s.status, cw::Status::Failed) << s.failure;
-    ASSERT_GT(world.q()(2), 0.5) << "fell at t " << world.time();
+    cl::check_fall(world, robot, s, fall);
+    ASSERT_FALSE(fall.fell) << fall.fall_reason;
     if (s.holding_object == 0 && t_picked < 0.0) t_picked = world.time();
+    // The preview's model mass (Section IV): robot + box while held, the robot alone once the
+    // box is put down (against the simulator's robot mass and the scene's box mass).
+    if (s.plan != nullptr && s.plan->valid) {
+      const double mp = s.plan->sample(world.time()).mass;
+      if (s.holding_object == 0 && !released) mass_held = mp;
+      if (released && s.holding_object < 0) mass_after = mp;
+    }
     if (s.holding_object == 0) z_held_max = std::max(z_held_max, z);
     if (!released && t_picked > 0.0 && s.status == cw::Status::Completed) {
       // Lifted and held: put it back.
@@ -266,4 +275,7 @@ TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
   // Lifted off the pedestal by about the lift height, then back on it (not dropped).
   EXPECT_GT(z_held_max, z0 + 0.5 * cw::ControllerConfig{}.machine.lift_height);
   EXPECT_NEAR(z_end, z0, 0.02);
+  const double m_robot = world.robot_mass(), m_box = scene.objects[0].mass;
+  EXPECT_NEAR(mass_held, m_robot + m_box, 1e-6);
+  EXPECT_NEAR(mass_after, m_robot, 1e-6);
 }

@@ -48,7 +48,14 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
   for (const auto& t : scene.terrain)
     if (t.name == "ridge") ridge = &t;
   cm::Data d(robot.model);
-  const double z0 = world.q()(2);
+  const char* from_env = std::getenv("CL_DEBUG_FROM");
+  const double debug_from = from_env != nullptr ? std::atof(from_env) : 1e9;
+  if (from_env != nullptr && c.snapshot().sequence != nullptr)
+    for (std::size_t i = 0; i < c.snapshot().sequence->stances.size(); ++i)
+      std::printf("stance %zu t %.3f com %.3f %.3f %.3f\n", i, c.snapshot().sequence->times[i],
+                  c.snapshot().sequence->stances[i].com.x(),
+                  c.snapshot().sequence->stances[i].com.y(),
+                  c.snapshot().sequence->stances[i].com.z());
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
     const auto& cmd = c.update(m, world.time());
@@ -86,7 +93,23 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
         }
       }
     }
-    if (world.q()(2) < z0 - 0.35) r.fell = true;
+    if (world.time() >= debug_from && world.steps() % 10 == 0) {
+      cm::forwardKinematics(robot.model, d, world.q());
+      cm::updateFramePlacements(robot.model, d);
+      std::printf("T %.3f %s st %d->%d com %.3f %.3f plan %.3f %.3f", world.time(),
+                  cw::to_string(s.phase), s.stance_index, s.target_stance, s.com_measured.x(),
+                  s.com_measured.y(), s.com_plan.x(), s.com_plan.y());
+      for (int f : {lf, rf, lh}) {
+        const auto& k = world.contacts()[static_cast<std::size_t>(f)];
+        const Eigen::Vector3d p =
+            d.X_world_frame[static_cast<std::size_t>(robot.contacts[f].frame_id)].p;
+        std::printf(" | %s %d p %.3f %.3f %.3f f %.0f %.0f %.0f cop %.3f %.3f",
+                    robot.contacts[f].name.c_str(), k.in_contact, p.x(), p.y(), p.z(), k.wrench(0),
+                    k.wrench(1), k.wrench(2), k.cop.x(), k.cop.y());
+      }
+      std::printf("\n");
+    }
+    cl::check_fall(world, robot, s, r);
     cl::account_step(world, robot, s, r);
     const auto& contacts = world.contacts();
     // The palm on the plank while the soles in contact are all over the ridge (by FK of the
@@ -115,7 +138,7 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
     }
     if (s.status == cw::Status::Failed || r.fell) {
       r.failed = true;
-      r.failure = s.failure;
+      r.failure = r.fell ? r.fall_reason : s.failure;
       break;
     }
   }
@@ -131,13 +154,14 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
 
 }  // namespace
 
-// DISABLED: the soles do not end where the last stance puts them. State 2026-12-13 08:10: the
-// robot crosses (completed at 74.1 s, CoM RMS 0.9 mm, friction 0.74 %, palm loaded 15.3 s with
-// the feet on the ridge), but after the hand leaves the plank both soles slide (the right one
-// lands at (3.047, -0.084), then drifts to (3.01, -0.05) during the last single supports): the
-// right sole ends 5-6 cm from (3.05, -0.09). Run with --gtest_also_run_disabled_tests
-// (CL_DEBUG=1 prints the palm every 0.1 s, CL_DEBUG_LINKS=1 also the arm links and soles).
-TEST(ClosedLoopCorniche, DISABLED_MistralCrossesTheRidgeWithTheHandOnThePlank) {
+// The soles used to end 5-6 cm from the last stance: after "hand off the plank" the released
+// palm had no task but the posture, which pulled it down into the plank (measured 100-170 N
+// normal, up to 150 N tangential on the palm while the QP planned no hand force), and both soles
+// slid under that unplanned load. A released contact that is not made again now withdraws along
+// its normal (StanceMachine, kRetreatHeight). CL_DEBUG=1 prints the palm every
+// 0.1 s (CL_DEBUG_LINKS=1 also the arm links and soles); CL_DEBUG_FROM=T prints the stance times
+// and, from T s on, every 10 ms the soles' and the palm's positions and measured wrenches.
+TEST(ClosedLoopCorniche, MistralCrossesTheRidgeWithTheHandOnThePlank) {
   const auto robot = cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml");
   const char* file = std::getenv("CORNICHE_SCENE");  // a variant (e.g. for JVRC-1) if set
   const auto scene =

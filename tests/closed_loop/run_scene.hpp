@@ -3,9 +3,11 @@
 // of contact samples outside their friction cone / CoP polygon.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "control/model/robot_description.hpp"
@@ -30,7 +32,57 @@ struct RunResult {
   double min_base_height = 1e9;
   double com_sq = 0.0;  ///< Σ CoM error² over the samples with a plan (com_rms = √(com_sq / n))
   long com_samples = 0;  ///< samples with a plan
+  /// Lowest base height over the lowest support of the stance in force, m.
+  double min_base_over_supports = 1e9;
+  std::string fall_reason;  ///< why `fell` was set ("" if not)
 };
+
+/// The fall: the base below this height over the lowest (non-object) support of the
+/// stance in force, m (Mistral stands at ~0.74, crouches to ~0.70 on the corniche ridge).
+inline constexpr double kFallBaseHeight = 0.4;
+/// A robot surface pressed harder than this (N, normal) by the terrain or an object counts as
+/// touching (lighter touches are the approach of a contact being made).
+inline constexpr double kTouchForce = 20.0;
+
+/// The "no fall" after one physics step, from the simulator: the base stays
+/// kFallBaseHeight above the supports, and only planned surfaces touch the environment (a
+/// surface loaded while neither the stance in force nor the one being transited to has it, e.g.
+/// a released palm left pressing on the corniche plank). Sets r.fell and r.fall_reason.
+inline void check_fall(const sim::World& world, const model::RobotDescription& robot,
+                       const wholebody::Snapshot& s, RunResult& r) {
+  if (s.sequence == nullptr || s.sequence->stances.empty()) return;
+  const auto& stances = s.sequence->stances;
+  const int n = static_cast<int>(stances.size());
+  const auto& now = stances[static_cast<std::size_t>(std::clamp(s.stance_index, 0, n - 1))];
+  const auto& next = stances[static_cast<std::size_t>(std::clamp(s.target_stance, 0, n - 1))];
+  double zs = std::numeric_limits<double>::infinity();
+  for (const auto& c : now.contacts)
+    if (!c.on_object) zs = std::min(zs, c.position().z());
+  if (std::isfinite(zs)) {
+    const double h = world.q()(2) - zs;
+    r.min_base_over_supports = std::min(r.min_base_over_supports, h);
+    if (h < kFallBaseHeight && !r.fell) {
+      r.fell = true;
+      r.fall_reason = "base " + std::to_string(h) + " m over the lowest support at t " +
+                      std::to_string(world.time()) + " s";
+    }
+  }
+  const auto& cs = world.contacts();
+  for (std::size_t i = 0; i < cs.size() && i < robot.contacts.size(); ++i) {
+    if (!cs[i].in_contact || cs[i].wrench(2) < kTouchForce) continue;
+    const std::string& name = robot.contacts[i].name;
+    bool planned = false;
+    for (const auto* st : {&now, &next})
+      for (const auto& c : st->contacts) planned = planned || c.robot_surface == name;
+    if (!planned && !r.fell) {
+      r.fell = true;
+      r.fall_reason = "unplanned contact: " + name + " pressed by " + cs[i].touching + " with " +
+                      std::to_string(cs[i].wrench(2)) + " N at t " + std::to_string(world.time()) +
+                      " s (stances " + std::to_string(s.stance_index) + "->" +
+                      std::to_string(s.target_stance) + ")";
+    }
+  }
+}
 
 /// Adds one physics step to the acceptance figures: the measured CoM against the plan, and the
 /// friction-cone / CoP check of every loaded surface (≥ 20 N) from the simulator's wrenches.
@@ -93,7 +145,6 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
                   c.snapshot().sequence->times[i], st.com.x(), st.com.y(), st.com.z(),
                   st.contacts.size());
     }
-  const double z0 = world.q()(2);
   while (world.time() < max_time) {
     measure(world, robot, m);
     const auto& cmd = c.update(m, world.time());
@@ -109,7 +160,7 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
           s.com_measured.z(), s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), world.q()(2),
           s.failure.c_str());
     r.min_base_height = std::min(r.min_base_height, world.q()(2));
-    if (world.q()(2) < z0 - 0.35) r.fell = true;
+    check_fall(world, robot, s, r);
     account_step(world, robot, s, r);
     if (s.status == wholebody::Status::Completed) {
       r.completed = true;
@@ -117,7 +168,7 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
     }
     if (s.status == wholebody::Status::Failed || r.fell) {
       r.failed = true;
-      r.failure = s.failure;
+      r.failure = r.fell ? r.fall_reason : s.failure;
       break;
     }
   }
