@@ -71,7 +71,13 @@ struct MachineSettings {
 /// How the controller runs in the loop.
 struct ControllerConfig {
   double physics_dt = 1e-3;        ///< s, the simulator's step
-  int wbc_period_steps = 1;        ///< whole-body QP every N physics steps (1 = 1 kHz)
+  /// Whole-body QP every N physics steps (1 = 1 kHz); in between the joint command is integrated
+  /// at the physics rate from the last q̈. N = 5 (200 Hz, the paper's HRP-2 rate) completes all
+  /// four server scenes (corniche-server --until-done --wbc-period 5, reduced QP: flat 1.49 mm,
+  /// flat_long 1.86 mm, corniche 0.67 mm / 0 %, carry 12.55 mm / 0.05 %) and the corniche
+  /// closed-loop gtest, but the carry gtest falls at 34.5 s (stance 33, slope), and with eq. (18)
+  /// the carry server run fails at 40.8 s (N = 2, 4 also fail carry): 1 stays the default.
+  int wbc_period_steps = 1;
   int preview_period_steps = 100;  ///< preview replan every N physics steps (10 Hz)
   /// True: the QP is linearised at the internally integrated joint state (mc_rtc's open loop,
   /// best with the position-PD loop); false: at the measured state.
