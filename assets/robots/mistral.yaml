@@ -113,27 +113,23 @@ rotor_inertia:
   r_gripper: 0.005
 
 # Pairs kept apart by the collision velocity dampers of the whole-body QP (control/wholebody/
-# collision.hpp; gains in DamperSettings::collision_*). Self: the hands and forearms against the
-# torso, pelvis and thighs, the hands against each other, the legs against each other. Environment:
-# the forearms against every scene surface (the palms rest on planks, the forearm must not: on
-# corniche it landed on the plank's edge before the palm).
+# collision.hpp; gains in DamperSettings::collision_*). Self: the hands against the torso, pelvis
+# and thighs, the forearms against the thighs, the hands against each other. Environment: the
+# forearms against every scene surface (the palms rest on planks, the forearm must not: on
+# corniche it landed on the plank's edge before the palm). Not listed on purpose: feet/shins
+# against each other (4 cm apart at rest; on the corniche ridge the planned tandem steps bring
+# them within the safety distance and the dampers kept the right foot from its placement:
+# "contact 'right_foot' of stance 51 not made"), forearms against chest/pelvis (5.8 cm at rest,
+# within reach of the interval while carrying).
 collisions:
   self:
     - {a: l_hand, b: chest}
     - {a: l_hand, b: pelvis}
     - {a: l_hand, b: l_thigh}
-    - {a: l_forearm, b: chest}
-    - {a: l_forearm, b: pelvis}
     - {a: l_forearm, b: l_thigh}
     - {a: r_hand, b: chest}
     - {a: r_hand, b: pelvis}
     - {a: r_hand, b: r_thigh}
-    - {a: r_forearm, b: chest}
-    - {a: r_forearm, b: pelvis}
     - {a: r_forearm, b: r_thigh}
     - {a: l_hand, b: r_hand}
-    - {a: l_shin, b: r_shin}
-    - {a: l_foot, b: r_foot}
-    - {a: l_foot, b: r_shin}
-    - {a: r_foot, b: l_shin}
   environment: [l_forearm, r_forearm]

@@ -1,6 +1,6 @@
 // Cost of the collision velocity dampers (control/wholebody/collision.hpp) on Mistral with its
-// 17 self pairs and the forearms against the corniche terrain (10 environment pairs): one
-// update() per whole-body step in half-sitting (the feet, 4 cm apart, give the one row), and with
+// 9 self pairs and the forearms against the corniche terrain (10 environment pairs): one
+// update() per whole-body step in half-sitting (no pair within the interval), and with
 // the left hand 2-4 cm from the chest (one more row); the pairs keep their last normal to
 // warm-start GJK, as in the closed loop; plus single GJK queries.
 #include <benchmark/benchmark.h>

@@ -486,11 +486,10 @@ TEST(CollisionDampers, EnvironmentPairsSkipPlannedContacts) {
 }
 
 TEST(CollisionDampers, MistralPairsAreClearInHalfSitting) {
-  // The configured pairs must leave the robot free at rest: every self pair beyond the safety
-  // distance (the feet, 4 cm apart side by side, are inside the interval but not the safety
-  // distance), and the description lists the arms, legs and forearm-environment pairs.
+  // The configured pairs must leave the robot free at rest: every pair beyond the damper
+  // interval in half-sitting, so that standing writes no row.
   const cm::RobotDescription& r = mistral();
-  EXPECT_EQ(r.collisions.self.size(), 17u);
+  EXPECT_EQ(r.collisions.self.size(), 9u);
   EXPECT_EQ(r.collisions.environment, (std::vector<std::string>{"l_forearm", "r_forearm"}));
   const cs::Scene scene = cs::load_scene(CORNICHE_SOURCE_DIR "/assets/scenes/corniche.yaml");
   cw::CollisionDampers col(r.model, r, cw::DamperSettings{});
@@ -500,7 +499,7 @@ TEST(CollisionDampers, MistralPairsAreClearInHalfSitting) {
   for (int i = 0; i < static_cast<int>(col.pairs().size()); ++i) {
     const cw::Distance d = col.pair_distance(data, i);
     EXPECT_TRUE(d.valid) << col.pair_name(i);
-    EXPECT_GT(d.distance, 0.03) << col.pair_name(i);
+    EXPECT_GT(d.distance, cw::DamperSettings{}.collision_interval) << col.pair_name(i);
   }
 }
 
