@@ -3,6 +3,8 @@
 // from a per-link six-column basis when the link has several contact points.
 #include "server/sim/contact_solver.hpp"
 
+#include "server/sim/joint_limits.hpp"
+
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -79,6 +81,14 @@ const btScalar* RobotContactSolver::basis(btMultiBody& mb, int link) {
   basis_stamp_[link + 1] = stamp_;
   ++basis_links_;
   const btVector3 o = link_origin(mb, link);
+  if (&mb == robot_ && ensure_inertia(mb)) {
+    // J and M^-1 J^T of the six directions from the step's factor, in one pass
+    inertia_.link_jacobian(mb, link, o, B);
+    std::copy(B, B + 6 * n, B + 6 * n);
+    inertia_.solve_columns(B + 6 * n, 6);
+    solves_ += 6;
+    return B;
+  }
   const btVector3 zero(0, 0, 0);
   for (int i = 0; i < 3; ++i) {
     btVector3 e(0, 0, 0);
@@ -89,11 +99,25 @@ const btScalar* RobotContactSolver::basis(btMultiBody& mb, int link) {
     mb.fillConstraintJacobianMultiDof(link, o, e, zero, B + (3 + i) * n, m_data.scratch_r,
                                       m_data.scratch_v, m_data.scratch_m);
   }
-  for (int k = 0; k < 6; ++k)
-    mb.calcAccelerationDeltasMultiDof(B + k * n, B + (6 + k) * n, m_data.scratch_r,
-                                      m_data.scratch_v);
-  solves_ += 6;
+  for (int k = 0; k < 6; ++k) response(mb, B + k * n, B + (6 + k) * n);
   return B;
+}
+
+bool RobotContactSolver::ensure_inertia(btMultiBody& mb) {
+  if (inertia_stamp_ != stamp_) {
+    inertia_stamp_ = stamp_;
+    inertia_ok_ = inertia_.factorize(mb);
+  }
+  return inertia_ok_;
+}
+
+void RobotContactSolver::response(btMultiBody& mb, const btScalar* jac, btScalar* delta) {
+  ++solves_;
+  if (&mb == robot_ && ensure_inertia(mb)) {
+    inertia_.solve(jac, delta);
+    return;
+  }
+  mb.calcAccelerationDeltasMultiDof(jac, delta, m_data.scratch_r, m_data.scratch_v);
 }
 
 void RobotContactSolver::fill_side(btMultiBody& mb, int link, const btVector3& point,
@@ -101,8 +125,7 @@ void RobotContactSolver::fill_side(btMultiBody& mb, int link, const btVector3& p
   if (&mb != robot_ || points_[link + 1] < min_points_) {
     mb.fillContactJacobianMultiDof(link, point, dir, jac, m_data.scratch_r, m_data.scratch_v,
                                    m_data.scratch_m);
-    mb.calcAccelerationDeltasMultiDof(jac, delta, m_data.scratch_r, m_data.scratch_v);
-    ++solves_;
+    response(mb, jac, delta);
     return;
   }
   const int n = mb.getNumDofs() + 6;
@@ -363,8 +386,14 @@ void RobotContactSolver::convert_multibody_constraints(const btContactSolverInfo
   for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
     m_data.m_solverBodyPool = &m_tmpSolverBodyPool;
     m_data.m_fixedBodyId = m_fixedBodyId;
-    m_tmpMultiBodyConstraints[i]->createConstraintRows(m_multiBodyNonContactConstraints, m_data,
-                                                       info);
+    btMultiBodyConstraint* con = m_tmpMultiBodyConstraints[i];
+    auto* limits = dynamic_cast<JointLimitRows*>(con);
+    if (limits != nullptr) {
+      btMultiBody& mb = *con->getMultiBodyA();
+      if (robot_ == nullptr) robot_ = &mb;  // no contact yet: the limits' body is the robot
+      limits->set_inertia(&mb == robot_ && ensure_inertia(mb) ? &inertia_ : nullptr);
+    }
+    con->createConstraintRows(m_multiBodyNonContactConstraints, m_data, info);
   }
   const bool warm = (info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) != 0;
   for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {

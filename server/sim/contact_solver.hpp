@@ -10,6 +10,10 @@
 // warm start, friction pairing and order) are otherwise those Bullet builds, so the solver
 // iterations and the impulses written back to the manifolds are unchanged up to rounding.
 //
+// The responses themselves come from the robot's joint-space inertia matrix, built and factored
+// once per step (joint_space_inertia.hpp), instead of one articulated-body pass each; the
+// same factor serves the joint-limit rows (joint_limits.hpp).
+//
 // Manifolds this does not cover (no multibody: rigid-rigid; two multibody sides; rolling,
 // spinning or anisotropic friction) go to Bullet's own conversion.
 #pragma once
@@ -17,6 +21,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <vector>
+
+#include "server/sim/joint_space_inertia.hpp"
 
 namespace corniche::sim {
 
@@ -56,6 +62,11 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
   /// `link` this step, computed on first use.
   const btScalar* basis(btMultiBody& mb, int link);
   void convert_multibody_constraints(const btContactSolverInfo& info);
+  /// delta = M^-1 jac (ndof + 6) for the robot: by the step's factor of M when it could be
+  /// built, else by Bullet's articulated-body pass.
+  void response(btMultiBody& mb, const btScalar* jac, btScalar* delta);
+  /// Factors the robot's M once per step; false if it could not be.
+  bool ensure_inertia(btMultiBody& mb);
 
   int min_points_;
   btMultiBody* robot_ = nullptr;         // the one multibody whose links get bases
@@ -63,6 +74,9 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
   std::vector<int> basis_stamp_;         // (links + 1) step at which the basis was computed
   std::vector<btScalar> basis_;          // (links + 1) x 12 x (ndof + 6)
   btAlignedObjectArray<btScalar> unit_;  // (ndof + 6) scratch
+  JointSpaceInertia inertia_;            // the robot's M, factored once per step on first use
+  int inertia_stamp_ = -1;               // step at which inertia_ was factored
+  bool inertia_ok_ = false;
   int stamp_ = 0;
   int basis_links_ = 0;
   int solves_ = 0;

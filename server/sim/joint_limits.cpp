@@ -56,10 +56,15 @@ void JointLimitRows::createConstraintRows(btMultiBodyConstraintArray& rows,
       c.m_linkB = -1;
       c.m_solverBodyIdA = data.m_fixedBodyId;
       c.m_solverBodyIdB = data.m_fixedBodyId;  // the world: nothing moves on that side
-      const btScalar rel_vel = fillMultiBodyConstraint(c, data, jac_.data(), nullptr, zero, zero,
-                                                       zero, zero, 0, info, 0, m_maxAppliedImpulse);
+      btScalar rel_vel = 0;
+      if (inertia_ != nullptr && inertia_->valid()) {
+        rel_vel = fill_row(c, data, b.link, dof, direction);
+      } else {
+        rel_vel = fillMultiBodyConstraint(c, data, jac_.data(), nullptr, zero, zero, zero, zero, 0,
+                                          info, 0, m_maxAppliedImpulse);
+        c.m_linkA = b.link;  // fillMultiBodyConstraint set the constraint's own (-1)
+      }
       jac_[dof] = 0;
-      c.m_linkA = b.link;  // fillMultiBodyConstraint set the constraint's own (-1)
 
       // the joint axis in the world, for Bullet's constraint-force bookkeeping
       const btVector3 axis = direction * quatRotate(link.m_cachedWorldTransform.getRotation(),
@@ -89,6 +94,40 @@ void JointLimitRows::createConstraintRows(btMultiBodyConstraintArray& rows,
       c.m_rhsPenetration = split ? penetration_impulse : 0;
     }
   }
+}
+
+btScalar JointLimitRows::fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data,
+                                  int link, std::size_t dof, btScalar direction) {
+  const int n = m_bodyA->getNumDofs() + 6;
+  c.m_multiBodyA = m_bodyA;
+  c.m_multiBodyB = nullptr;
+  c.m_linkA = link;
+  c.m_linkB = -1;
+  // the multibody's accumulated velocity change, shared by all its rows
+  c.m_deltaVelAindex = m_bodyA->getCompanionId();
+  if (c.m_deltaVelAindex < 0) {
+    c.m_deltaVelAindex = data.m_deltaVelocities.size();
+    m_bodyA->setCompanionId(c.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+  }
+  c.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(c.m_jacAindex + n);
+  data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacAindex + n);
+  btScalar* J = &data.m_jacobians[c.m_jacAindex];
+  btScalar* D = &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
+  for (int i = 0; i < n; ++i) J[i] = jac_[i];
+  inertia_->solve(J, D);
+  // effective mass J M^-1 J^T (no B side: the fixed solver body)
+  const btScalar d = direction * D[dof];
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? btScalar(1) / d : btScalar(0);
+  c.m_angularComponentB.setZero();
+  c.m_friction = 0;
+  c.m_appliedImpulse = 0;
+  c.m_appliedPushImpulse = 0;
+  c.m_cfm = 0;
+  c.m_lowerLimit = 0;
+  c.m_upperLimit = m_maxAppliedImpulse;
+  return direction * m_bodyA->getVelocityVector()[dof];
 }
 
 }  // namespace corniche::sim

@@ -1,6 +1,6 @@
 #include "server/sim/shapes.hpp"
 
-#include <BulletCollision/CollisionShapes/btShapeHull.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -66,12 +66,12 @@ btCollisionShape* ShapeStore::mesh_hull(const std::string& path, const Eigen::Ve
     full.addPoint(btVector3(v.x() * scale.x(), v.y() * scale.y(), v.z() * scale.z()), false);
   full.recalcLocalAabb();
   full.setMargin(0.0);
-  // Reduce to the hull's own vertices (btShapeHull keeps at most a few dozen): cheaper
-  // collision and the same convex set.
-  btShapeHull hull(&full);
-  hull.buildHull(0.0);
-  auto shape = std::make_unique<btConvexHullShape>();
-  for (int i = 0; i < hull.numVertices(); ++i) shape->addPoint(hull.getVertexPointer()[i], false);
+  // Reduce to the exact hull's own vertices (btConvexHullComputer): cheaper collision and the
+  // same convex set. btShapeHull is not: it samples 42 directions and kept 1 of the 8 sole
+  // corners of JVRC-1's foot (the others 3-5 mm higher), so the foot stood on one corner.
+  auto shape = std::make_unique<btConvexHullShape>(&full.getUnscaledPoints()[0].getX(),
+                                                   full.getNumPoints(), sizeof(btVector3));
+  shape->optimizeConvexHull();
   shape->recalcLocalAabb();
   shape->setMargin(0.001);
   return keep(std::move(shape));

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   const Eigen::VectorXd q0 = w.initial_q().tail(m.nj);
   Eigen::VectorXd q_ref = q0, v_ref = Eigen::VectorXd::Zero(m.nj);
   for (int k = 0; k < 500; ++k) w.step();
+  long iterations = 0;
   for (int k = 0; k < n; ++k) {
     if (tap) {
       const double s = std::max(0.0, std::sin(2.0 * M_PI * 1e-3 * k / 0.4));
@@ -45,7 +46,9 @@ int main(int argc, char** argv) {
       w.set_position_targets(q_ref, v_ref);
     }
     w.step();
+    iterations += w.last_step_stats().solver_iterations;
   }
-  std::printf("%s: %d steps, base z %.6f\n", argv[1], n, w.q()[2]);
+  std::printf("%s: %d steps, base z %.6f, %.1f solver iterations per step\n", argv[1], n, w.q()[2],
+              n > 0 ? static_cast<double>(iterations) / n : 0.0);
   return 0;
 }

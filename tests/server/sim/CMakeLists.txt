@@ -12,3 +12,5 @@ corniche_add_test(NAME sim_contact_solver_test SOURCES contact_solver_test.cpp L
   LABELS unit)
 corniche_add_test(NAME sim_object_wrench_test SOURCES object_wrench_test.cpp LIBS corniche_sim
   LABELS unit)
+corniche_add_test(NAME sim_joint_space_inertia_test SOURCES joint_space_inertia_test.cpp
+  LIBS corniche_sim LABELS unit)

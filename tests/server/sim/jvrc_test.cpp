@@ -29,6 +29,31 @@ const model::RobotDescription& jvrc() {
   return r;
 }
 
+TEST(SimJvrc, MeshHullIsTheMeshsConvexSet) {
+  SKIP_WITHOUT_JVRC();
+  // the hull's support in any direction is the mesh's own farthest vertex (a sampled hull
+  // loses vertices: the foot's flat sole came out with one of its eight corners)
+  ShapeStore shapes;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (const char* name : {"L_ANKLE_P_S", "R_KNEE_S", "WAIST_R_S"}) {
+    const std::string path =
+        CORNICHE_SHARED_DIR "/robots/jvrc1/meshes/" + std::string(name) + ".dae";
+    if (!std::filesystem::exists(path)) continue;
+    const auto* hull =
+        static_cast<const btConvexHullShape*>(shapes.mesh_hull(path, Eigen::Vector3d::Ones()));
+    const std::vector<btVector3>& verts = shapes.mesh_vertices(path);
+    for (int k = 0; k < 200; ++k) {
+      const btVector3 d = btVector3(g(rng), g(rng), g(rng)).normalized();
+      btScalar mesh = -1e9;
+      for (const btVector3& v : verts) mesh = std::max(mesh, v.dot(d));
+      // 0.1 mm: btConvexHullComputer rebuilds its vertices from an integer grid (seen 50 um);
+      // the sampled hull was off by 3-5 mm at the sole
+      EXPECT_NEAR(hull->localGetSupportingVertexWithoutMargin(d).dot(d), mesh, 1e-4) << name;
+    }
+  }
+}
+
 TEST(SimJvrc, MeshesSitOnTheirLinks) {
   SKIP_WITHOUT_JVRC();
   // Each link's mesh, read with its node transforms and unit scale, encloses the body's

@@ -12,20 +12,6 @@
 namespace corniche::sim {
 namespace {
 
-Eigen::VectorXd random_q(const model::Model& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd q(m.nq);
-  q.head<3>() << u(rng), u(rng), 1.0 + u(rng);
-  Eigen::Quaterniond r(u(rng), u(rng), u(rng), u(rng));
-  r.normalize();
-  q.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
-  for (int j = 0; j < m.nj; ++j) {
-    const double lo = std::max(m.q_lower[j], -2.0), hi = std::min(m.q_upper[j], 2.0);
-    q[7 + j] = lo + (hi - lo) * 0.5 * (1.0 + u(rng));
-  }
-  return q;
-}
-
 TEST(SimKinematics, BodyPosesMatchModelForwardKinematics) {
   const model::Model& m = testing::mistral().model;
   ShapeStore shapes;
@@ -34,7 +20,7 @@ TEST(SimKinematics, BodyPosesMatchModelForwardKinematics) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::VectorXd q = random_q(m, rng);
+    const Eigen::VectorXd q = testing::random_q(m, rng);
     Eigen::VectorXd v(m.nv);
     for (int i = 0; i < m.nv; ++i) v[i] = u(rng);
     robot.set_state(q, v);

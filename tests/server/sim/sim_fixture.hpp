@@ -1,7 +1,10 @@
 // Shared set-up of the simulation tests: Mistral (or JVRC-1) and inline scenes.
 #pragma once
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
+#include <random>
 #include <string>
 
 #include "control/model/robot_description.hpp"
@@ -29,6 +32,22 @@ inline scene::Scene scene_from(const std::string& yaml) {
 /// Flat floor, robot at the origin.
 inline scene::Scene flat_floor() {
   return scene_from("terrain:\n  - {type: plane, name: floor, friction: 0.8}\n");
+}
+
+/// A random configuration (nq): base within 1 m of (0, 0, 1), any orientation, joints
+/// uniform within their limits clipped to +-2 rad.
+inline Eigen::VectorXd random_q(const model::Model& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q(m.nq);
+  q.head<3>() << u(rng), u(rng), 1.0 + u(rng);
+  Eigen::Quaterniond r(u(rng), u(rng), u(rng), u(rng));
+  r.normalize();
+  q.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
+  for (int j = 0; j < m.nj; ++j) {
+    const double lo = std::max(m.q_lower[j], -2.0), hi = std::min(m.q_upper[j], 2.0);
+    q[7 + j] = lo + (hi - lo) * 0.5 * (1.0 + u(rng));
+  }
+  return q;
 }
 
 }  // namespace corniche::sim::testing
