@@ -13,6 +13,7 @@
 #include "control/scene/parse.hpp"
 #include "control/wholebody/wholebody_controller.hpp"
 #include "server/sim/world.hpp"
+#include "tests/control/wholebody/box_distance_reference.hpp"
 
 namespace cm = corniche::model;
 namespace cw = corniche::wholebody;
@@ -20,39 +21,6 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
 namespace {
-
-double point_box(const Isometry3d& X, const Vector3d& h, const Vector3d& p) {
-  const Vector3d l = X.inverse() * p;
-  return (l - l.cwiseMax(-h).cwiseMin(h)).norm();
-}
-
-// Distance between two boxes (0 when they overlap): the point-box distance minimised along every
-// edge of A (golden section; convex along an edge) and over the vertices of B.
-double box_box(const Isometry3d& Xa, const Vector3d& ha, const Isometry3d& Xb, const Vector3d& hb) {
-  auto vertex = [](const Isometry3d& X, const Vector3d& h, int v) {
-    return Vector3d(
-        X * Vector3d((v & 1) ? h.x() : -h.x(), (v & 2) ? h.y() : -h.y(), (v & 4) ? h.z() : -h.z()));
-  };
-  double best = std::numeric_limits<double>::infinity();
-  for (int v = 0; v < 8; ++v) best = std::min(best, point_box(Xa, ha, vertex(Xb, hb, v)));
-  for (int v = 0; v < 8; ++v)
-    for (int axis = 0; axis < 3; ++axis) {
-      if (v & (1 << axis)) continue;
-      const Vector3d p0 = vertex(Xa, ha, v), p1 = vertex(Xa, ha, v | (1 << axis));
-      auto f = [&](double t) { return point_box(Xb, hb, p0 + t * (p1 - p0)); };
-      double lo = 0.0, hi = 1.0;
-      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-      for (int it = 0; it < 80; ++it) {
-        const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
-        if (f(m1) < f(m2))
-          hi = m2;
-        else
-          lo = m1;
-      }
-      best = std::min({best, f(0.5 * (lo + hi)), f(0.0), f(1.0)});
-    }
-  return best;
-}
 
 // The collision box of `link` in the world, from the simulator's body poses.
 struct WorldBox {
@@ -137,9 +105,9 @@ Outcome run(bool dampers, double seconds) {
     world.set_feedforward(wbc.tau());
     world.step();
     const auto& poses = world.body_poses();
-    const double dist =
-        box_box(poses[static_cast<std::size_t>(hand.body)] * hand.X_body, hand.half,
-                poses[static_cast<std::size_t>(chest.body)] * chest.X_body, chest.half);
+    const double dist = corniche::test::box_box_by_features(
+        poses[static_cast<std::size_t>(hand.body)] * hand.X_body, hand.half,
+        poses[static_cast<std::size_t>(chest.body)] * chest.X_body, chest.half);
     o.min_distance = std::min(o.min_distance, dist);
     o.final_distance = dist;
     o.min_base_z = std::min(o.min_base_z, world.q()(2));

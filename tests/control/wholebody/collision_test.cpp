@@ -18,10 +18,13 @@
 #include "control/model/all_terms.hpp"
 #include "control/model/configuration.hpp"
 #include "control/scene/parse.hpp"
+#include "tests/control/wholebody/box_distance_reference.hpp"
 
 namespace cm = corniche::model;
 namespace cw = corniche::wholebody;
 namespace cs = corniche::scene;
+using corniche::test::box_box_by_features;
+using corniche::test::point_box;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
@@ -135,46 +138,6 @@ TEST(ConvexDistance, BoxBoxFaceEdgeVertexCases) {
     EXPECT_LT((d.p_a - Vector3d(0.1, -0.2, 0.5 + g)).norm(), 1e-7);
   }
 }
-
-namespace {
-
-// Point-to-box distance (box at X, half extents h), closed form.
-double point_box(const Isometry3d& X, const Vector3d& h, const Vector3d& p) {
-  const Vector3d l = X.inverse() * p;
-  return (l - l.cwiseMax(-h).cwiseMin(h)).norm();
-}
-
-// Distance between two disjoint boxes by features: the minimum of the point-box distance along
-// every edge of A (convex in the edge parameter: golden-section search; covers A's vertices
-// and edge-edge/edge-face pairs) and over the vertices of B against A (face-vertex pairs).
-double box_box_by_features(const Isometry3d& Xa, const Vector3d& ha, const Isometry3d& Xb,
-                           const Vector3d& hb) {
-  auto vertex = [](const Isometry3d& X, const Vector3d& h, int v) {
-    return Vector3d(
-        X * Vector3d((v & 1) ? h.x() : -h.x(), (v & 2) ? h.y() : -h.y(), (v & 4) ? h.z() : -h.z()));
-  };
-  double best = std::numeric_limits<double>::infinity();
-  for (int v = 0; v < 8; ++v) best = std::min(best, point_box(Xa, ha, vertex(Xb, hb, v)));
-  for (int v = 0; v < 8; ++v)
-    for (int axis = 0; axis < 3; ++axis) {
-      if (v & (1 << axis)) continue;  // each edge once, from its lower end
-      const Vector3d p0 = vertex(Xa, ha, v), p1 = vertex(Xa, ha, v | (1 << axis));
-      auto f = [&](double t) { return point_box(Xb, hb, p0 + t * (p1 - p0)); };
-      double lo = 0.0, hi = 1.0;
-      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-      for (int it = 0; it < 200; ++it) {
-        const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
-        if (f(m1) < f(m2))
-          hi = m2;
-        else
-          lo = m1;
-      }
-      best = std::min({best, f(0.5 * (lo + hi)), f(0.0), f(1.0)});
-    }
-  return best;
-}
-
-}  // namespace
 
 TEST(ConvexDistance, RandomBoxPairsAgreeWithAFeatureByFeatureDistance) {
   std::mt19937 rng(7);
