@@ -9,14 +9,18 @@
 // Counters (per physics step, wall time, µs): physics_us (plant command + step + measure),
 // wbc_us (whole-body step: model update + QP build + solve, from the controller's own timer),
 // preview_us (replans), brain_rest_us (the rest of the brain: state machine, references,
-// command integration), loop_rest_us (figures, events, snapshots); rtf = simulated s per CPU s
-// of the loop thread (one core), rtf_wall = simulated s per wall s.
+// command integration), loop_rest_us (figures, events, snapshots); on a loaded machine read
+// them as fractions of step_us. physics_cpu_us and brain_cpu_us are the same two wrappers in
+// thread CPU time (load-independent; each clock read costs ~0.3 µs). rtf = simulated s per
+// CPU s of the loop thread (one core), rtf_wall = simulated s per wall s.
 // The whole-body rate is the default (ControllerConfig::wbc_period_steps) unless the
-// environment variable CORNICHE_WBC_PERIOD=N is set.
+// environment variable CORNICHE_WBC_PERIOD=N is set; CORNICHE_ELIMINATE_TORQUES=1/0 picks the
+// reduced QP / eq. (18) (default: ControllerConfig's).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -34,8 +38,14 @@ double us_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
+double cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
 struct Split {
-  double physics_us = 0.0, brain_us = 0.0;
+  double physics_us = 0.0, brain_us = 0.0, physics_cpu_us = 0.0, brain_cpu_us = 0.0;
 };
 
 // The plant and brain of the server, each call timed (steady_clock: a vDSO call, ~20 ns).
@@ -47,17 +57,23 @@ class TimedPlant final : public cc::Plant {
   void reset() override { p_->reset(); }
   void command(const cc::JointTargets& t) override {
     const auto t0 = Clock::now();
+    const double c0 = cpu_us();
     p_->command(t);
+    s_.physics_cpu_us += cpu_us() - c0;
     s_.physics_us += us_since(t0);
   }
   void step() override {
     const auto t0 = Clock::now();
+    const double c0 = cpu_us();
     p_->step();
+    s_.physics_cpu_us += cpu_us() - c0;
     s_.physics_us += us_since(t0);
   }
   void measure(cc::PlantState& out) const override {
     const auto t0 = Clock::now();
+    const double c0 = cpu_us();
     p_->measure(out);
+    s_.physics_cpu_us += cpu_us() - c0;
     s_.physics_us += us_since(t0);
   }
 
@@ -72,7 +88,9 @@ class TimedBrain final : public cc::Brain {
   void reset(const cc::PlantState& m) override { b_->reset(m); }
   void update(const cc::PlantState& m, double t, cc::JointTargets& out) override {
     const auto t0 = Clock::now();
+    const double c0 = cpu_us();
     b_->update(m, t, out);
+    s_.brain_cpu_us += cpu_us() - c0;
     s_.brain_us += us_since(t0);
   }
   const cc::BrainStatus& status() const override { return b_->status(); }
@@ -93,12 +111,15 @@ cc::WorldSpec spec() {
   s.assets_dir = CORNICHE_SOURCE_DIR "/assets";
   if (const char* n = std::getenv("CORNICHE_WBC_PERIOD"); n != nullptr)
     s.controller.wbc_period_steps = std::max(1, std::atoi(n));
+  if (const char* e = std::getenv("CORNICHE_ELIMINATE_TORQUES"); e != nullptr)
+    s.controller.eliminate_torques = std::atoi(e) != 0;
   return s;
 }
 
 struct Totals {
   double sim_s = 0.0, wall_s = 0.0, steps = 0.0;
   double physics_us = 0.0, brain_us = 0.0, wbc_us = 0.0, preview_us = 0.0;
+  double physics_cpu_us = 0.0, brain_cpu_us = 0.0;
   bool all_completed = true, any_fell = false;
 };
 
@@ -128,6 +149,8 @@ void run_once(benchmark::State& state, const std::string& scene, double duration
   tot.steps += static_cast<double>(r.ticks);
   tot.physics_us += split.physics_us;
   tot.brain_us += split.brain_us;
+  tot.physics_cpu_us += split.physics_cpu_us;
+  tot.brain_cpu_us += split.brain_cpu_us;
   tot.wbc_us += 1e3 * r.timings.wbc_ms_total;
   tot.preview_us += 1e3 * r.timings.preview_ms_total;
   tot.all_completed = tot.all_completed && (duration_s > 0.0 || r.completed);
@@ -147,6 +170,8 @@ void report(benchmark::State& state, const Totals& t) {
   state.counters["brain_rest_us"] = (t.brain_us - t.wbc_us - t.preview_us) / n;
   state.counters["loop_rest_us"] = (1e6 * t.wall_s - t.physics_us - t.brain_us) / n;
   state.counters["step_us"] = 1e6 * t.wall_s / n;
+  state.counters["physics_cpu_us"] = t.physics_cpu_us / n;
+  state.counters["brain_cpu_us"] = t.brain_cpu_us / n;
   if (!t.all_completed || t.any_fell)
     state.SkipWithError(t.any_fell ? "the robot fell" : "the scene did not complete");
 }

@@ -2,6 +2,8 @@
 // as the controller runs it every cycle (warm-started, state changing a little each cycle).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "control/model/center_of_mass.hpp"
 #include "control/wholebody/wholebody_controller.hpp"
 
@@ -56,6 +58,25 @@ void BM_WholeBodyStepSwing(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WholeBodyStepSwing)->Unit(benchmark::kMicrosecond);
+
+// As in closed loop: the configuration moves every cycle (M, J, H change: no factor reuse);
+// arg 1 = τ eliminated (the reduced QP), 0 = eq. (18) with τ variables (the reference).
+void BM_WholeBodyStepMovingTwoContacts(benchmark::State& state) {
+  static Fixture f;
+  cw::ControllerConfig config;
+  config.eliminate_torques = state.range(0) != 0;
+  cw::WholeBodyController wbc(f.robot.model, f.robot, config);
+  Eigen::VectorXd q = f.q, v = f.v;
+  long i = 0;
+  for (auto _ : state) {
+    const double s = 1e-3 * static_cast<double>(i++ % 11);
+    for (int j = 0; j < f.robot.model.nj; ++j) q(7 + j) = f.q(7 + j) + s * std::sin(1.0 + j);
+    v.tail(f.robot.model.nj).setConstant(s);
+    const auto r = wbc.step(q, v, f.ref, 5e-3);
+    benchmark::DoNotOptimize(r.status);
+  }
+}
+BENCHMARK(BM_WholeBodyStepMovingTwoContacts)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 BENCHMARK_MAIN();
