@@ -19,6 +19,10 @@ struct TaskWeights {
   /// posture hard enough that the 0.25 m steps of flat_long let the CoM drift sideways
   /// (L_x builds up in single support) and the robot falls at 3.6 s (the QP then failed on the
   /// dampers). At 0.2 flat_long completes (CoM RMS 1.9 mm) and flat improves (1.5 vs 1.75 mm).
+  /// Scale check (13 Dec, 10:33): mc_rtc's PostureTask defaults to stiffness 1 (damping 2), so
+  /// the paper's 2 may mean 2 at kp 1; measured: weight 2 with kp 1 / kd 2 still falls on
+  /// flat_long (base 0.40 m over the soles at 7.7 s, CoM RMS 9 mm until then), so the gain scale
+  /// is not the whole reason; not yet understood, the default stays 0.2 at kp 25 / kd 10.
   double posture = 0.2;
   double target_position = 20.0;      ///< contact target position (paper: 20)
   double target_orientation = 150.0;  ///< contact target orientation (paper: 150)
