@@ -22,7 +22,8 @@ WholeBodySizes sizes_for(const model::Model& m, const model::RobotDescription& r
   for (const auto& c : r.contacts) max_vertices = std::max(max_vertices, c.vertices.size());
   s.max_generators = kConeEdges * static_cast<int>(max_vertices);
   s.max_tasks = 2 + kMaxFrameTargets;
-  s.max_dampers = 0;
+  s.max_dampers =
+      r.collisions.self.empty() && r.collisions.environment.empty() ? 0 : kMaxCollisionRows;
   return s;
 }
 
@@ -43,6 +44,7 @@ WholeBodyController::WholeBodyController(const model::Model& model,
       data_(model),
       qp_(sizes_for(model, robot)),
       J6_(model::Matrix6Xd::Zero(6, model.nv)),
+      collision_(model, robot, config.dampers),
       damping_lo_(Eigen::VectorXd::Constant(model.nj, -1.0)),
       damping_hi_(Eigen::VectorXd::Constant(model.nj, -1.0)) {}
 
@@ -259,6 +261,13 @@ qp::Result WholeBodyController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
   fill_contacts(ref);
   fill_tasks(q, v, ref);
   fill_limits(q, v, dt);
+  // Collision velocity dampers (collision.hpp): rows J_d q̈ ≥ b of the pairs within the interval.
+  WholeBodyInput& in = qp_.input();
+  in.n_dampers = std::min(collision_.update(data_, v, dt), static_cast<int>(in.dampers.size()));
+  for (int k = 0; k < in.n_dampers; ++k) {
+    in.dampers[static_cast<std::size_t>(k)].J = collision_.J().row(k);
+    in.dampers[static_cast<std::size_t>(k)].lower = collision_.lower()(k);
+  }
   return qp_.solve();
 }
 

@@ -11,6 +11,7 @@
 #include "control/model/data.hpp"
 #include "control/model/robot_description.hpp"
 #include "control/wholebody/config.hpp"
+#include "control/wholebody/collision.hpp"
 #include "control/wholebody/wholebody_qp.hpp"
 
 namespace corniche::wholebody {
@@ -98,6 +99,15 @@ class WholeBodyController {
   WholeBodyQp& qp() { return qp_; }
   /// The model workspace after the last step (kinematics, M, h, CoM, centroidal momentum).
   const model::Data& data() const { return data_; }
+  /// Environment pairs of the collision dampers: the scene's terrain minus the surfaces
+  /// `stances` touch. Setup/command time (allocates).
+  void set_collision_environment(const scene::Scene& scene,
+                                 const std::vector<scene::Stance>& stances) {
+    collision_.set_environment(scene, stances);
+  }
+  /// The collision dampers (pairs, distances, activity counts of the last step).
+  const CollisionDampers& collision() const { return collision_; }
+  CollisionDampers& collision() { return collision_; }
   /// Centroidal angular momentum of the robot at the last step (3, world, at the CoM).
   Eigen::Vector3d angular_momentum() const { return data_.hg.tail<3>(); }
 
@@ -118,6 +128,7 @@ class WholeBodyController {
   model::Data data_;
   WholeBodyQp qp_;
   model::Matrix6Xd J6_;  // (6 x nv) scratch
+  CollisionDampers collision_;
   // (nj) damper gains ξ of each joint's lower and upper limit, set when the joint enters the
   // damper interval (raised if it enters faster than the nominal damper allows; see
   // fill_limits), −1 while it is outside.
