@@ -101,9 +101,9 @@ void expect_accepted(const cl::RunResult& r) {
 
 }  // namespace
 
-// 2 m in 0.2 m steps (20 steps, 11.5 s simulated). Disabled until server/sim/shapes.cpp builds
-// the exact hull of mesh colliders (requested): with the reduced hull JVRC-1 falls at 3.3 s.
-TEST(ClosedLoopJvrc1, DISABLED_FlatWalk) {
+// 2 m in 0.2 m steps (20 steps, 11.5 s simulated; ~2-5 s wall, as Mistral's flat walk). Needs
+// the exact mesh hulls of server/sim/shapes.cpp (b669419): with the sampled hull it fell at 3.3 s.
+TEST(ClosedLoopJvrc1, FlatWalk) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_flat.yaml"), 60.0));
 }
