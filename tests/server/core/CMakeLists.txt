@@ -76,9 +76,8 @@ if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvr
             -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/jvrc1_flat_report.json
             -DDOMAIN=66 -DWORKDIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
-  # disabled until run once on a tree with server/sim/shapes.cpp's exact mesh hulls (b669419):
-  # on the previous HEAD + that change it passed (11.5 s, com_rms 2.8 mm, friction 0 %)
+  # 11.5 s simulated, ~2 s wall (needs server/sim/shapes.cpp's exact mesh hulls, b669419)
   set_tests_properties(server_core_until_done_jvrc1_flat PROPERTIES
-    LABELS "server;closed_loop" TIMEOUT 300 DISABLED TRUE
+    LABELS "server;closed_loop" TIMEOUT 300
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
