@@ -163,6 +163,8 @@ struct Controller::Impl {
   /// (Re)computes stances, their postures (from stance `from` on), the timed sequence and the
   /// preview schedule. Setup / command time only (allocates, may throw).
   void rebuild(std::size_t from) {
+    // Collision dampers: the terrain minus the surfaces the (possibly edited) stances touch.
+    wbc.set_collision_environment(scene, scene_stances);
     scene::Scene sc = scene;
     sc.stances = scene_stances;
     std::vector<stance::Stance> st = stance::stances_from_scene(sc, surfaces);
