@@ -14,8 +14,10 @@ namespace corniche::core {
 std::filesystem::path resolve_scene(const std::string& name_or_file,
                                     const std::filesystem::path& assets_dir) {
   const std::filesystem::path direct(name_or_file);
-  if (std::filesystem::is_regular_file(direct)) return std::filesystem::absolute(direct);
   const std::filesystem::path named = assets_dir / "scenes" / (name_or_file + ".yaml");
+  const bool bare = !direct.has_parent_path() && !direct.has_extension();
+  if (bare && std::filesystem::is_regular_file(named)) return named;
+  if (std::filesystem::is_regular_file(direct)) return std::filesystem::absolute(direct);
   if (std::filesystem::is_regular_file(named)) return named;
   throw std::runtime_error("scene '" + name_or_file + "': no such file, and no " + named.string());
 }

@@ -25,8 +25,10 @@ struct WorldSpec {
   wholebody::ControllerConfig controller;  ///< the whole-body brain's configuration (rates, ...)
 };
 
-/// The scene file for `name_or_file`: an existing file as is, else
-/// `<assets_dir>/scenes/<name>.yaml`; throws std::runtime_error naming both if neither exists.
+/// The scene file for `name_or_file`: a bare name (no folder, no extension) is
+/// `<assets_dir>/scenes/<name>.yaml` when that exists (so `--scene corniche` run from `build/bin`
+/// does not read the `corniche` client binary there), otherwise an existing file as is, else the
+/// named one; throws std::runtime_error naming both if neither exists.
 std::filesystem::path resolve_scene(const std::string& name_or_file,
                                     const std::filesystem::path& assets_dir);
 

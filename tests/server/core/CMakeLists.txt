@@ -3,6 +3,14 @@ corniche_add_test(NAME server_core_test
   LIBS corniche_core
   LABELS server TIMEOUT 120)
 
+# scene names as the server resolves them (needs the real worlds library)
+if(TARGET corniche_core_worlds)
+  corniche_add_test(NAME server_core_resolve_scene_test
+    SOURCES resolve_scene_test.cpp
+    LIBS corniche_core_worlds
+    LABELS server TIMEOUT 60)
+endif()
+
 # its own binary: it interposes malloc (tests/support/allocation_counter)
 corniche_add_test(NAME server_core_snapshot_pool_test
   SOURCES snapshot_pool_test.cpp
