@@ -62,10 +62,7 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
   cm::Data d(robot.model);
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
-    const auto& cmd = c.update(m, world.time());
-    world.set_position_targets(cmd.q_target, cmd.v_target);
-    world.set_feedforward(cmd.tau);
-    world.step();
+    cl::control_step(world, c, m);
     const auto& s = c.snapshot();
     const Eigen::Vector3d box = world.objects()[0].pose.translation();
     if (lz != nullptr && s.plan != nullptr)
@@ -200,10 +197,7 @@ TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
       EXPECT_EQ(on_box, 2);
       EXPECT_FALSE(c.release("box").accepted);  // not held yet: the pickup is under way
     }
-    const auto& cmd = c.update(m, world.time());
-    world.set_position_targets(cmd.q_target, cmd.v_target);
-    world.set_feedforward(cmd.tau);
-    world.step();
+    const auto& cmd = cl::control_step(world, c, m);
     const auto& s = c.snapshot();
     const double z = world.objects()[0].pose.translation().z();
     if (debug && world.steps() % 100 == 0) {

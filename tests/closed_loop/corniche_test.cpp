@@ -58,10 +58,7 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
                   c.snapshot().sequence->stances[i].com.z());
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
-    const auto& cmd = c.update(m, world.time());
-    world.set_position_targets(cmd.q_target, cmd.v_target);
-    world.set_feedforward(cmd.tau);
-    world.step();
+    cl::control_step(world, c, m);
     const auto& s = c.snapshot();
     if (debug && world.steps() % 100 == 0) {
       cm::forwardKinematics(robot.model, d, world.q());

@@ -54,10 +54,7 @@ void trace(const cs::Scene& scene, double max_time) {
   Eigen::VectorXd peak = Eigen::VectorXd::Zero(robot.model.nj);
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
-    const auto& cmd = c.update(m, world.time());
-    world.set_position_targets(cmd.q_target, cmd.v_target);
-    world.set_feedforward(cmd.tau);
-    world.step();
+    cl::control_step(world, c, m);
     const auto& s = c.snapshot();
     peak = peak.cwiseMax(world.applied_torques().cwiseAbs());
     if (world.steps() % 100 == 0 || s.status != cw::Status::Running) {

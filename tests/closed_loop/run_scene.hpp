@@ -129,6 +129,18 @@ inline void measure(const sim::World& w, const model::RobotDescription& robot,
   (void)robot;
 }
 
+/// One closed-loop physics step from the state in `m`: the controller's update, its position,
+/// velocity and feed-forward commands to the simulator, then the simulator's step. Returns the
+/// command sent.
+inline const wholebody::JointCommand& control_step(sim::World& world, wholebody::Controller& c,
+                                                   const wholebody::MeasuredState& m) {
+  const auto& cmd = c.update(m, world.time());
+  world.set_position_targets(cmd.q_target, cmd.v_target);
+  world.set_feedforward(cmd.tau);
+  world.step();
+  return cmd;
+}
+
 /// Runs until the controller completes or fails, or `max_time` s of simulated time.
 inline RunResult run(const model::RobotDescription& robot, const scene::Scene& scene,
                      const wholebody::ControllerConfig& config, double max_time) {
@@ -147,10 +159,7 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
     }
   while (world.time() < max_time) {
     measure(world, robot, m);
-    const auto& cmd = c.update(m, world.time());
-    world.set_position_targets(cmd.q_target, cmd.v_target);
-    world.set_feedforward(cmd.tau);
-    world.step();
+    control_step(world, c, m);
     const auto& s = c.snapshot();
     if (std::getenv("CL_DEBUG") != nullptr && (world.steps() < 5 || world.steps() % 100 == 0))
       std::printf(

@@ -72,11 +72,9 @@ Eigen::Isometry3d placed(const Eigen::Vector3d& p, double angle, const Eigen::Ve
   return X;
 }
 
-void BM_GjkBoxBox(benchmark::State& state) {
-  const auto a = cw::ConvexShape::box(Eigen::Vector3d(0.08, 0.04, 0.1));
-  const auto b = cw::ConvexShape::box(Eigen::Vector3d(0.2, 0.28, 0.34));
-  const auto Xa = placed(Eigen::Vector3d(0.2, 0.1, 0.05), 0.7, Eigen::Vector3d(1, 2, 3));
-  const auto Xb = placed(Eigen::Vector3d::Zero(), 0.2, Eigen::Vector3d(0, 0, 1));
+// One GJK query between two placed shapes (no warm start), the query the dampers make per pair.
+void run_gjk(benchmark::State& state, const cw::ConvexShape& a, const Eigen::Isometry3d& Xa,
+             const cw::ConvexShape& b, const Eigen::Isometry3d& Xb) {
   int it = 0;
   for (auto _ : state) {
     const auto r = cw::distance(a, Xa, b, Xb);
@@ -85,20 +83,20 @@ void BM_GjkBoxBox(benchmark::State& state) {
   }
   state.counters["iterations"] = it;
 }
+
+void BM_GjkBoxBox(benchmark::State& state) {
+  run_gjk(state, cw::ConvexShape::box(Eigen::Vector3d(0.08, 0.04, 0.1)),
+          placed(Eigen::Vector3d(0.2, 0.1, 0.05), 0.7, Eigen::Vector3d(1, 2, 3)),
+          cw::ConvexShape::box(Eigen::Vector3d(0.2, 0.28, 0.34)),
+          placed(Eigen::Vector3d::Zero(), 0.2, Eigen::Vector3d(0, 0, 1)));
+}
 BENCHMARK(BM_GjkBoxBox)->Unit(benchmark::kNanosecond);
 
 void BM_GjkCylinderBox(benchmark::State& state) {
-  const auto a = cw::ConvexShape::cylinder(0.04, 0.12);
-  const auto b = cw::ConvexShape::box(Eigen::Vector3d(2.3, 0.16, 0.04));
-  const auto Xa = placed(Eigen::Vector3d(0.1, 0.05, 0.1), 1.2, Eigen::Vector3d(1, 0.3, 0));
-  const auto Xb = placed(Eigen::Vector3d::Zero(), 0.0, Eigen::Vector3d(0, 0, 1));
-  int it = 0;
-  for (auto _ : state) {
-    const auto r = cw::distance(a, Xa, b, Xb);
-    it = r.iterations;
-    benchmark::DoNotOptimize(r.distance);
-  }
-  state.counters["iterations"] = it;
+  run_gjk(state, cw::ConvexShape::cylinder(0.04, 0.12),
+          placed(Eigen::Vector3d(0.1, 0.05, 0.1), 1.2, Eigen::Vector3d(1, 0.3, 0)),
+          cw::ConvexShape::box(Eigen::Vector3d(2.3, 0.16, 0.04)),
+          placed(Eigen::Vector3d::Zero(), 0.0, Eigen::Vector3d(0, 0, 1)));
 }
 BENCHMARK(BM_GjkCylinderBox)->Unit(benchmark::kNanosecond);
 
