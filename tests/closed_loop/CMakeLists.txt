@@ -17,3 +17,7 @@ if(TARGET corniche_sim AND TARGET corniche_wholebody)
   corniche_add_test(NAME closed_loop_jvrc1_test SOURCES jvrc1_test.cpp
     LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
 endif()
+if(TARGET corniche_sim AND TARGET corniche_wholebody)
+  corniche_add_test(NAME closed_loop_jvrc1_carry_test SOURCES jvrc1_carry_test.cpp
+    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
+endif()

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes jvrc1_corniche.yaml and jvrc1_carry.yaml: assets/scenes/generate.py's scenes fitted to
+"""Writes jvrc1_corniche.yaml (generate_jvrc1_carry.py writes jvrc1_carry.yaml): assets/scenes/generate.py's scenes fitted to
 JVRC-1 (tests/control/model/data/jvrc1.yaml). Run `python3 generate_jvrc1.py` in this folder.
 
 generate.py has no parameters yet (requested), so its output is edited here; every edit must
@@ -49,11 +49,6 @@ def corniche():
                 f"name: plank, position: [1.95, 0.43, {PLANK_TOP - 0.02}]", 1)
 
 
-def carry():
-    return common(generate.carry(), "carry")
-
-
 if __name__ == "__main__":
-    for name, text in (("jvrc1_corniche.yaml", corniche()), ("jvrc1_carry.yaml", carry())):
-        with open(os.path.join(HERE, name), "w") as f:
-            f.write(text)
+    with open(os.path.join(HERE, "jvrc1_corniche.yaml"), "w") as f:
+        f.write(corniche())
