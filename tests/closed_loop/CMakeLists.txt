@@ -21,3 +21,7 @@ if(TARGET corniche_sim AND TARGET corniche_wholebody)
   corniche_add_test(NAME closed_loop_jvrc1_carry_test SOURCES jvrc1_carry_test.cpp
     LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
 endif()
+if(TARGET corniche_sim AND TARGET corniche_wholebody)
+  corniche_add_test(NAME closed_loop_torque_mode_test SOURCES torque_mode_test.cpp
+    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 900)
+endif()
