@@ -4,9 +4,13 @@
 
 using namespace corniche::closed_loop::jvrc1_test;
 
-// The carry (jvrc1_carry.yaml, Mistral's box and course). Disabled: reaching for the box with
-// the left hand the waist pitch runs to its -0.52 rad limit, the CoM goes 0.1 m back and JVRC-1
-// falls at 2.7 s (stance 2 -> 3); with the box and pedestal 0.1 m higher it falls at 3.1 s.
+// The carry (jvrc1_carry.yaml: Mistral's box and course, the pedestal's front face set back
+// 0.08 m, see generate_jvrc1_carry.py). Disabled: it falls at 6.8 s (stance 5 -> 6, the first
+// carried side step: 2 s on the right sole, CoP at its heel edge from the weight shift on, CoM
+// going back 0.17 m). Measured before it: JVRC-1's knees pressed the pedestal in the crouched
+// grasp (fall at 2.7 s, fixed in the scene). With the paper's momentum weight 1 (ours 0,
+// config.hpp) it falls at 7.7 s in the same step; with every duration x 0.5 / 0.7 in the same
+// step too (3.6 / 4.8 s).
 TEST(ClosedLoopJvrc1Carry, DISABLED_Carry) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_carry.yaml"), 120.0));

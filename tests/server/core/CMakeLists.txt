@@ -88,4 +88,15 @@ if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvr
   set_tests_properties(server_core_until_done_jvrc1_flat PROPERTIES
     LABELS "server;closed_loop" TIMEOUT 300
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+  add_test(NAME server_core_until_done_jvrc1_carry
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=tests/closed_loop/data/jvrc1_carry.yaml
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/jvrc1_carry_report.json
+            -DDOMAIN=68 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  # Disabled with ClosedLoopJvrc1Carry.DISABLED_Carry (tests/closed_loop/jvrc1_carry_test.cpp says
+  # why): JVRC-1 falls at 6.8 s in the first carried side step.
+  set_tests_properties(server_core_until_done_jvrc1_carry PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
