@@ -108,6 +108,23 @@ void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
   s_.transition = nu;
   s_.phase_start = t;
   X_object_from_ = X_object_measured_;
+  if (held_ >= 0) {
+    // Re-anchor the grasp: the palms' frames in the object frame as they are now, not as they
+    // were at the grasp. The held box slips and turns in the palms (measured: it pitched 0.25
+    // rad about the axis between them over the stair step, its CoM 0.1 m ahead of the palm
+    // centres); with the grasp-time frames the palm targets of each transition started a slip
+    // away from the palms (the object interpolation starts at its measured pose), so every
+    // transition jerked the palms by the slip and the box slipped further. Re-anchored, the
+    // targets start where the palms are and end with the box itself at its goal pose.
+    for (std::size_t i = 0; i < seq_->stances[static_cast<std::size_t>(nu)].contacts.size(); ++i) {
+      const stance::Contact& c = seq_->stances[static_cast<std::size_t>(nu)].contacts[i];
+      if (!c.on_object || object_index(c.environment_surface) != held_) continue;
+      const int s = (*surfaces_)[static_cast<std::size_t>(nu)][i];
+      const int f = robot_.contacts[static_cast<std::size_t>(s)].frame_id;
+      X_object_contact_[static_cast<std::size_t>(s)] =
+          X_object_measured_.inverse() * d.X_world_frame[static_cast<std::size_t>(f)];
+    }
+  }
   made_ = false;
   swing_ready_ = false;
   const int last = static_cast<int>(seq_->stances.size()) - 1;

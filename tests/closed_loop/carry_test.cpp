@@ -4,6 +4,7 @@
 // (an independent reference for "the box is held"), not taken from the controller.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -35,7 +36,33 @@ struct CarryRun {
   double final_ground_z = 0.0;  ///< ground height under the final stance, m
   double held_time = 0.0;       ///< s during which the controller reported the box held
   int picked_at_stance = -1;    ///< first stance index with the box held
+  double box_turn_max = 0.0;    ///< largest turn of the box in a palm (|GraspGap::tilt.z|), rad
 };
+
+/// A palm on the box in the simulator: its rotation vector in the ideal palm frame on the box
+/// face (x up the face, z the face's outward normal: the scene's grasp), and the gaps of its
+/// polygon's corners to the face, m. tilt.z is the box turning in the palm about the axis
+/// between the palms (the box's weight pulls its nose down, its CoM being ahead of the palms).
+struct GraspGap {
+  Eigen::Vector3d tilt = Eigen::Vector3d::Zero();
+  double gap[4] = {0.0, 0.0, 0.0, 0.0};
+};
+
+GraspGap grasp_gap(const cm::SE3& X_palm, const Eigen::Isometry3d& X_box,
+                   const cm::ContactSurface& surface, int side, double half_width) {
+  Eigen::Matrix3d Rf;  // ideal palm frame in the box frame (side +1: the +y face)
+  Rf.col(0) = Eigen::Vector3d::UnitZ();
+  Rf.col(2) = side * Eigen::Vector3d::UnitY();
+  Rf.col(1) = Rf.col(2).cross(Rf.col(0));
+  const Eigen::AngleAxisd rel((X_box.linear() * Rf).transpose() * X_palm.R);
+  GraspGap g;
+  g.tilt = rel.angle() * rel.axis();
+  for (std::size_t k = 0; k < 4 && k < surface.vertices.size(); ++k) {
+    const Eigen::Vector3d v = X_palm.R * surface.vertices[k] + X_palm.p;
+    g.gap[k] = side * (X_box.inverse() * v).y() - half_width;
+  }
+  return g;
+}
 
 CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, double max_time) {
   const auto& robot = mistral();
@@ -59,12 +86,43 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
     if (robot.contacts[i].name == "left_hand") lh = robot.contacts[i].frame_id;
     if (robot.contacts[i].name == "right_hand") rh = robot.contacts[i].frame_id;
   }
+  int lhi = -1, rhi = -1;  // contact-surface indices of the palms (world.contacts() order)
+  for (std::size_t i = 0; i < robot.contacts.size(); ++i) {
+    if (robot.contacts[i].name == "left_hand") lhi = static_cast<int>(i);
+    if (robot.contacts[i].name == "right_hand") rhi = static_cast<int>(i);
+  }
   cm::Data d(robot.model);
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
     cl::control_step(world, c, m);
     const auto& s = c.snapshot();
     const Eigen::Vector3d box = world.objects()[0].pose.translation();
+    if (s.holding_object >= 0 && world.steps() % 20 == 0) {
+      cm::forwardKinematics(robot.model, d, world.q());
+      cm::updateFramePlacements(robot.model, d);
+      const Eigen::Isometry3d& Xb = world.objects()[0].pose;
+      for (int side : {1, -1}) {
+        const GraspGap g =
+            grasp_gap(d.X_world_frame[static_cast<std::size_t>(side > 0 ? lh : rh)], Xb,
+                      robot.contacts[static_cast<std::size_t>(side > 0 ? lhi : rhi)], side,
+                      0.5 * scene.objects[0].size.y());
+        out.box_turn_max = std::max(out.box_turn_max, std::abs(g.tilt.z()));
+        if (debug && world.steps() % 100 == 0) {
+          const auto& w =
+              world.contacts()[static_cast<std::size_t>(side > 0 ? lhi : rhi)].object_wrench;
+          std::printf(
+              "   %s fn %.1f ft %.1f ratio/mu %.2f pts %d tilt %.3f %.3f %.3f gaps mm %.1f %.1f "
+              "%.1f %.1f\n",
+              side > 0 ? "lh" : "rh", w(2), w.head<2>().norm(),
+              w(2) > 1e-6
+                  ? w.head<2>().norm() / w(2) / robot.contacts[side > 0 ? lhi : rhi].friction
+                  : 0.0,
+              world.contacts()[static_cast<std::size_t>(side > 0 ? lhi : rhi)].points, g.tilt.x(),
+              g.tilt.y(), g.tilt.z(), 1e3 * g.gap[0], 1e3 * g.gap[1], 1e3 * g.gap[2],
+              1e3 * g.gap[3]);
+        }
+      }
+    }
     if (lz != nullptr && s.plan != nullptr)
       std::fprintf(lz, "%.3f,%.6g,%.6g,%d,%d\n", world.time(), s.lz_dot_wholebody, s.lz_dot_preview,
                    s.stance_index, s.holding_object);
@@ -116,21 +174,30 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
 // CL_DEBUG=1 prints the run.
 TEST(ClosedLoopCarry, PicksUpTheBoxAndCarriesItOverStepAndSlope) {
   const auto s = cs::load_scene(CORNICHE_SOURCE_DIR "/assets/scenes/carry.yaml");
-  const CarryRun c = run_carry(s, cw::ControllerConfig{}, 120.0);
+  cw::ControllerConfig config;
+  if (const char* n = std::getenv("CL_WBC_PERIOD")) config.wbc_period_steps = std::atoi(n);
+  if (const char* e = std::getenv("CL_ELIMINATE_TORQUES")) config.eliminate_torques = *e == '1';
+  const CarryRun c = run_carry(s, config, 120.0);
   const auto& r = c.r;
   std::printf(
       "completed %d t %.2f s stance %d com rms %.4f max %.4f friction %ld/%ld held %.1f s "
-      "box final z %.3f hands-box max %.3f\n",
+      "box final z %.3f hands-box max %.3f box turn in the palms max %.3f rad\n",
       r.completed, r.sim_time, r.final_stance, r.com_rms, r.com_max, r.friction_violations,
-      r.contact_samples, c.held_time, c.box_final_z, c.hands_box_max);
+      r.contact_samples, c.held_time, c.box_final_z, c.hands_box_max, c.box_turn_max);
   EXPECT_TRUE(r.completed) << r.failure;
   EXPECT_FALSE(r.fell);
   EXPECT_LE(r.com_rms, 0.02);
   EXPECT_LE(r.friction_ratio(), 0.01);
-  // Held to the end: measured in the simulator, the box stays between the palms and above the
-  // ground under the robot (it ends on the landing, 0.31 m up, carried at ~0.9 m over it).
-  EXPECT_LT(c.hands_box_max, 0.25);
-  EXPECT_GT(c.box_final_z, 0.31 + 0.5);
+  // Held to the end without slipping, measured in the simulator against the scene's geometry:
+  // the palms grasp 0.045 m from the box's back face, so its centre is 0.15 - 0.045 = 0.105 m
+  // from their midpoint (at most 2.5 cm more); it ends lifted by lift_height over its pedestal
+  // height on the landing (0.1 m step + 1 m of 12° slope); it turns less than 0.15 rad in the
+  // palms. Before the grasp was re-anchored at every transition (stance_machine.cpp) it slid
+  // 0.09 m down the palms and turned 0.8 rad (1 kHz, eq. (18)), or fell out of them (200 Hz).
+  EXPECT_LT(c.hands_box_max, 0.105 + 0.025);
+  const double landing = 0.1 + std::sin(12.0 * M_PI / 180.0);
+  EXPECT_NEAR(c.box_final_z, 0.825 + cw::ControllerConfig{}.machine.lift_height + landing, 0.03);
+  EXPECT_LT(c.box_turn_max, 0.15);
 }
 
 namespace {
