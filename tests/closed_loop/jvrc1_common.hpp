@@ -44,8 +44,10 @@ inline cs::Scene jvrc1_scene(const char* name) {
   return cs::load_scene(std::string(CORNICHE_SOURCE_DIR "/tests/closed_loop/data/") + name);
 }
 
-/// JVRC1_DEBUG: the loop of cl::run with the joints at their torque limit and the soles'
-/// wrenches every 0.1 s (what made the diagnosis of the flat walk).
+/// JVRC1_DEBUG: the loop of cl::run printing every 0.1 s the joints near their torque limit,
+/// the surfaces' wrenches (what made the diagnosis of the flat walk), both wrists' positions and
+/// every link the terrain presses on (World::link_touches; what showed the corniche's right hand
+/// reaching across under the plank); JVRC1_JOINTS=1 adds every joint position.
 inline void trace(const cs::Scene& scene, double max_time) {
   const auto& robot = jvrc1();
   corniche::sim::World world(robot, scene);
@@ -54,6 +56,7 @@ inline void trace(const cs::Scene& scene, double max_time) {
   cl::measure(world, robot, m);
   c.reset(m);
   Eigen::VectorXd peak = Eigen::VectorXd::Zero(robot.model.nj);
+  std::vector<corniche::sim::LinkTouch> touches;
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
     cl::control_step(world, c, m);
@@ -68,6 +71,27 @@ inline void trace(const cs::Scene& scene, double max_time) {
         if (sc.in_contact)
           std::printf("   %s fz %.0f cop %.3f %.3f pts %d on %s\n", sc.name.c_str(), sc.wrench(2),
                       sc.cop.x(), sc.cop.y(), sc.points, sc.touching.c_str());
+      for (const char* b : {"L_WRIST_Y_S", "R_WRIST_Y_S"})
+        for (std::size_t k = 0; k < robot.model.bodies.size(); ++k)
+          if (robot.model.bodies[k].name == b) {
+            const auto& p = world.body_poses()[k].translation();
+            std::printf("   %s at %.3f %.3f %.3f\n", b, p.x(), p.y(), p.z());
+          }
+      if (std::getenv("JVRC1_JOINTS") != nullptr) {
+        std::printf("   q");
+        for (std::size_t k = 1; k < robot.model.bodies.size(); ++k)
+          std::printf(" %s %.2f", robot.model.bodies[k].joint_name.c_str(),
+                      world.q()(robot.model.bodies[k].idx_q));
+        std::printf("\n");
+      }
+      world.link_touches(touches);
+      for (const auto& lt : touches)
+        if (lt.normal_force > 5.0) {
+          const auto& p = world.body_poses()[static_cast<std::size_t>(lt.body)].translation();
+          std::printf("   touch %s (surface %d) by %s %.0f N at body %.3f %.3f %.3f\n",
+                      robot.model.bodies[static_cast<std::size_t>(lt.body)].name.c_str(),
+                      lt.surface, lt.touching.c_str(), lt.normal_force, p.x(), p.y(), p.z());
+        }
       for (int j = 0; j < robot.model.nj; ++j)
         if (peak[j] > 0.9 * robot.model.tau_max[j])
           std::printf("   peak %s %.0f / %.0f\n", robot.model.bodies[j + 1].name.c_str(), peak[j],

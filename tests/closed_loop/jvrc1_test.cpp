@@ -11,11 +11,27 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
   expect_accepted(run_scene(jvrc1_scene("jvrc1_flat.yaml"), 60.0));
 }
 
-// The corniche (jvrc1_corniche.yaml, plank top at 1.0 m). Disabled: in a HEAD snapshot with the
-// exact foot hulls the first palm lands on the plank, but over the ridge shuffle the CoM sinks
-// from the stances' 0.88 m to 0.73 m (CoM z is tracked at weight 20 while the palm holds) and
-// JVRC-1 falls at 12.8 s (stance 20 of 117, friction 7 %). With 0.6 s on every transition it
-// sinks the same way (13.6 s).
+// The corniche (jvrc1_corniche.yaml, plank top at 1.0 m). Disabled; measured with JVRC1_DEBUG on
+// the tree of 13 Dec 12:10-12:55 (server run: falls at 13.1 s, com_rms 5.8 mm, friction 1.0 %):
+// (1) cl::run stops at 5.79 s, first palm swing (stance 10->11): "unplanned contact: right_hand
+// pressed by plank". While the left hand rises (5.1-5.9 s) the QP twists the chest WAIST_Y
+// 0 -> 0.75 rad (limit 0.785) and leans WAIST_P to -0.48 (limit -0.52; the target posture has
+// 0.30 / -0.19); the right wrist sweeps from y -0.27 to +0.24 and that hand presses up under the
+// plank's inner edge (41-183 N); the left hand grazes the plank's near end (x 0.80) while rising
+// at x 0.73-0.76; the left sole's CoP sits on its heel edge with the right sole at 25 N. Not the
+// palm yaw (--palm-yaw -45 / -90: same touch at 5.70 / 6.03 s), the hand speed (hand_move_s 4:
+// 6.04 s) or the plank distance (palm_y 0.32: 5.75 s); posture weight 1 or 2, com_z 200,
+// momentum 1 or WAIST_Y locked fall earlier. Swing tracking at target kp 100 / kd 20 (instead
+// of 400 / 40) lands the palm with no unplanned touch (QP infeasible at 10.2 s, stance 16): the
+// target tracking's stiffness drives the twist. (2) Over the palm-held shuffle the preview's CoM
+// z follows the measured one (1-3 mm apart at every sample) from 0.88 down to 0.70 m while the
+// stances' CoMs are 0.855-0.906: the preferred axis restarts from the measured CoM at every
+// replan at the constant speed to the *last* stance (control/preview/controller.cpp r3_final),
+// so nothing restores the height. The whole-body tracking the target stance's CoM z instead
+// (a scratch patch of controller.cpp) holds 0.87 m through the shuffle (0.866 against 0.797 at
+// 8.5 s) but falls at the next palm placement (stance 16->17, 10 s). With the working tree of
+// 13:00 (momentum_xy 1, base_orientation 2 uncommitted) it stops earlier, at 3.39 s in the
+// approach walk: the arms swing up to z 0.97 and the left hand presses the plank's near end.
 TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));
