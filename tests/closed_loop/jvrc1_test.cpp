@@ -30,8 +30,10 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
 // so nothing restores the height. The whole-body tracking the target stance's CoM z instead
 // (a scratch patch of controller.cpp) holds 0.87 m through the shuffle (0.866 against 0.797 at
 // 8.5 s) but falls at the next palm placement (stance 16->17, 10 s). With the working tree of
-// 13:00 (momentum_xy 1, base_orientation 2 uncommitted) it stops earlier, at 3.39 s in the
-// approach walk: the arms swing up to z 0.97 and the left hand presses the plank's near end.
+// 13:00 (momentum_xy 1, base_orientation 2) the arms swing up in the approach walk and the left
+// hand pressed the plank's end (3.39 s): the plank now starts at x 0.88 (generate_jvrc1.py), and
+// the run falls in the first palm swing (6.3 s, chest on the floor); with target kp 100 / kd 20
+// it reaches 12.8 s (stance 21, QP infeasible; 13.4 s, stance 16, with hand_move_s 4).
 TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));

@@ -24,6 +24,11 @@ WALK_DURATION = 0.5
 # palm placement fell at 5.8 s (base yawed 0.6 rad reaching down and out); at 1.00 m the palm
 # lands and the robot goes on to the ridge.
 PLANK_TOP = 1.0
+# x where the plank starts (generate.py: 0.80 for Mistral); it ends at generate.py's 3.10. With
+# the paper's momentum weight (momentum_xy 1) JVRC-1's arms swing up to z 0.97 in the approach
+# walk and the left hand pressed the plank's end at 0.80 (3.39 s); from 0.88 the walk is clear
+# (the first palm, at 0.95, is 4 cm inside).
+PLANK_START = 0.88
 # Yaw of the palm placements about the plank's normal, degrees (0: generate.py's palm frame
 # aligned with the world, which for JVRC-1's LeftPalm frame points the fingers outboard, +y).
 PALM_YAW = 0.0
@@ -38,12 +43,19 @@ def yaw_quaternion(deg):
 
 
 def corniche(palm_yaw=PALM_YAW, plank_top=PLANK_TOP, walk_duration=WALK_DURATION,
-             name="jvrc1_corniche", **kw):
+             plank_start=PLANK_START, name="jvrc1_corniche", **kw):
     """The corniche for JVRC-1; kw goes to generate.corniche (palm_y, shuffle_step, ...)."""
     t = generate.corniche(robot=ROBOT.split(": ")[1], walk_duration=walk_duration,
                           plank_top=plank_top, name=name, base=base_xy(),
                           generated_by="tests/closed_loop/data/generate_jvrc1.py for JVRC-1.",
                           **kw)
+    if plank_start != 0.80:
+        end = 1.95 + 2.3 / 2
+        old = "name: plank, position: [1.95, "
+        if t.count(old) != 1:
+            raise SystemExit("generate_jvrc1.py: the plank is not at generate.py's x 1.95")
+        t = t.replace(old, f"name: plank, position: [{generate.num((plank_start + end) / 2)}, ")
+        t = t.replace("size: [2.3, 0.16, 0.04]", f"size: [{generate.num(end - plank_start)}, 0.16, 0.04]")
     if palm_yaw != 0.0:
         old = "surface: plank, position: "
         lines = []
@@ -61,6 +73,7 @@ if __name__ == "__main__":
     ap.add_argument("--out", default=os.path.join(HERE, "jvrc1_corniche.yaml"))
     ap.add_argument("--palm-yaw", type=float, default=PALM_YAW)
     ap.add_argument("--plank-top", type=float, default=PLANK_TOP)
+    ap.add_argument("--plank-start", type=float, default=PLANK_START)
     ap.add_argument("--set", action="append", default=[],
                     help="generate.corniche keyword, e.g. --set shuffle_step=0.1")
     a = ap.parse_args()
@@ -69,4 +82,4 @@ if __name__ == "__main__":
         k, v = s.split("=")
         kw[k] = float(v)
     with open(a.out, "w") as f:
-        f.write(corniche(palm_yaw=a.palm_yaw, plank_top=a.plank_top, **kw))
+        f.write(corniche(palm_yaw=a.palm_yaw, plank_top=a.plank_top, plank_start=a.plank_start, **kw))

@@ -6,7 +6,7 @@ terrain:
   - {type: box, name: start_floor, position: [0.1, 0, -0.1], size: [2.2, 2.0, 0.2], friction: 0.8}
   - {type: box, name: ridge, position: [1.9500000000000002, 0, -0.5], size: [1.5000000000000002, 0.15, 1.0], friction: 0.8}
   - {type: box, name: end_floor, position: [3.6, 0, -0.1], size: [1.8, 2.0, 0.2], friction: 0.8}
-  - {type: box, name: plank, position: [1.95, 0.43000000000000005, 0.98], size: [2.3, 0.16, 0.04], friction: 0.8}
+  - {type: box, name: plank, position: [1.99, 0.43000000000000005, 0.98], size: [2.22, 0.16, 0.04], friction: 0.8}
 robot:
   description: ../../control/model/data/jvrc1.yaml
   base: {position: [-0.0536, -0.0013]}
