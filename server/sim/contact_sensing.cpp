@@ -34,6 +34,16 @@ int object_of(const btCollisionObject* o, int first_object, int count) {
   return k >= 0 && k < count ? k : -1;
 }
 
+// Manifold m of `dispatcher`, and the robot bodies on its two sides (-1: not the robot's).
+const btPersistentManifold& manifold_sides(const btDispatcher& dispatcher, const BulletRobot& robot,
+                                           int m, int& b0, int& b1) {
+  const btPersistentManifold* man =
+      const_cast<btDispatcher&>(dispatcher).getManifoldByIndexInternal(m);
+  b0 = robot.body_of(man->getBody0());
+  b1 = robot.body_of(man->getBody1());
+  return *man;
+}
+
 }  // namespace
 
 void measure_contacts(const btDispatcher& dispatcher, const BulletRobot& robot,
@@ -58,10 +68,8 @@ void measure_contacts(const btDispatcher& dispatcher, const BulletRobot& robot,
   }
   const int nm = dispatcher.getNumManifolds();
   for (int m = 0; m < nm; ++m) {
-    const btPersistentManifold* man =
-        const_cast<btDispatcher&>(dispatcher).getManifoldByIndexInternal(m);
-    const int b0 = robot.body_of(man->getBody0());
-    const int b1 = robot.body_of(man->getBody1());
+    int b0 = -1, b1 = -1;
+    const btPersistentManifold* man = &manifold_sides(dispatcher, robot, m, b0, b1);
     if (b0 >= 0 && b1 >= 0) continue;  // robot against itself
     const int o0 = b0 >= 0 ? -1 : object_of(man->getBody0(), first_object, no);
     const int o1 = b1 >= 0 ? -1 : object_of(man->getBody1(), first_object, no);
@@ -141,6 +149,46 @@ void measure_contacts(const btDispatcher& dispatcher, const BulletRobot& robot,
       c.touching = env_names[arg];
     }
   }
+}
+
+void collect_link_touches(const btDispatcher& dispatcher, const BulletRobot& robot,
+                          const std::vector<int>& surface_of_body,
+                          const std::vector<std::string>& env_names, double dt,
+                          std::vector<LinkTouch>& out) {
+  std::size_t n = 0;  // entries of `out` in use; the rest are kept for their strings
+  const int nm = dispatcher.getNumManifolds();
+  for (int m = 0; m < nm; ++m) {
+    int b0 = -1, b1 = -1;
+    const btPersistentManifold* man = &manifold_sides(dispatcher, robot, m, b0, b1);
+    if ((b0 >= 0) == (b1 >= 0)) continue;  // robot against itself, or no robot
+    const int body = b0 >= 0 ? b0 : b1;
+    const int env = (b0 >= 0 ? man->getBody1() : man->getBody0())->getUserIndex2();
+    if (env < 0 || env >= static_cast<int>(env_names.size())) continue;
+    double force = 0.0;
+    int points = 0;
+    for (int k = 0; k < man->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = man->getContactPoint(k);
+      if (!solved(pt)) continue;
+      force += pt.m_appliedImpulse / dt;  // the normal row's impulse pushes the two apart
+      ++points;
+    }
+    if (points == 0) continue;
+    // a compound collider meets a body through one manifold per child shape: merge them
+    std::size_t i = 0;
+    while (i < n && !(out[i].body == body && out[i].touching == env_names[env])) ++i;
+    if (i == n) {
+      if (n == out.size()) out.emplace_back();
+      LinkTouch& t = out[n++];
+      t.body = body;
+      t.touching = env_names[env];
+      t.normal_force = 0.0;
+      t.points = 0;
+      t.surface = surface_of_body[static_cast<std::size_t>(body)];
+    }
+    out[i].normal_force += force;
+    out[i].points += points;
+  }
+  out.resize(n);
 }
 
 }  // namespace corniche::sim

@@ -37,4 +37,14 @@ void measure_contacts(const btDispatcher& dispatcher, const BulletRobot& robot,
                       double threshold, ContactScratch& scratch, std::vector<SurfaceContact>& out,
                       std::vector<ObjectState>& objects);
 
+/// Fills `out` with one entry per (robot body, environment body) pair of `dispatcher`'s
+/// manifolds whose points carry a non-zero impulse (normal force = normal impulse / dt, summed
+/// over the pair's manifolds and points), in first-met order; robot-robot and environment-only
+/// manifolds are skipped. `surface_of_body` (one per model body) gives the LinkTouch::surface
+/// flag. Reuses `out`'s entries (no allocation once it is large enough).
+void collect_link_touches(const btDispatcher& dispatcher, const BulletRobot& robot,
+                          const std::vector<int>& surface_of_body,
+                          const std::vector<std::string>& env_names, double dt,
+                          std::vector<LinkTouch>& out);
+
 }  // namespace corniche::sim

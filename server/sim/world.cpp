@@ -69,6 +69,7 @@ struct World::Impl {
   Eigen::VectorXd q, v, tau;
   std::vector<SurfaceContact> contacts;
   std::vector<SurfaceMount> mounts;
+  std::vector<int> surface_of_body;  // (bodies) the contact surface mounted on it, -1 none
   std::vector<std::string> env_names;
   ContactScratch scratch;
   std::vector<ObjectState> objects;
@@ -90,8 +91,10 @@ struct World::Impl {
       kp[j] = robot.gains[j].kp;
       kd[j] = robot.gains[j].kd;
     }
+    surface_of_body.assign(m.bodies.size(), -1);
     for (const auto& c : robot.contacts) {
       const model::Frame& f = m.frames[c.frame_id];
+      if (surface_of_body[f.body] < 0) surface_of_body[f.body] = static_cast<int>(mounts.size());
       mounts.push_back({f.body, iso(f.X_body_frame)});
       SurfaceContact sc;
       sc.name = c.name;
@@ -312,6 +315,10 @@ double World::time() const {
 }
 long World::steps() const {
   return impl_->steps;
+}
+void World::link_touches(std::vector<LinkTouch>& out) const {
+  collect_link_touches(*impl_->dispatcher, *impl_->bt_robot, impl_->surface_of_body,
+                       impl_->env_names, impl_->opt.dt, out);
 }
 StepStats World::last_step_stats() const {
   StepStats st;

@@ -80,6 +80,17 @@ struct ObjectState {
   ///< (6) the same from the terrain and the other objects
 };
 
+/// A robot link pressed by the terrain or a scene object at the last step (World::link_touches).
+struct LinkTouch {
+  int body = -1;              ///< model body index (model.bodies order)
+  std::string touching;       ///< name of the terrain element or scene object
+  double normal_force = 0.0;  ///< N, normal force summed over the pair's points (impulse / dt)
+  int points = 0;             ///< contact points of the pair with a non-zero impulse
+  /// The robot contact surface mounted on this body (robot.contacts index), -1 if none: a
+  /// touch of such a link may be that surface's planned contact, the others never are.
+  int surface = -1;
+};
+
 /// What the last physics step solved (for benchmarks and tests; computed on request).
 struct StepStats {
   int manifolds = 0;          ///< contact manifolds (overlapping collider pairs)
@@ -139,6 +150,11 @@ class World {
   double time() const;
   long steps() const;
 
+  /// Every (robot link, terrain element or object) pair whose contact points carried a
+  /// non-zero impulse at the last step, links with a contact surface included (flagged by
+  /// LinkTouch::surface); robot-robot pairs are left out. Computed on request from the contact
+  /// manifolds; clears `out` first (allocates only when `out` grows).
+  void link_touches(std::vector<LinkTouch>& out) const;
   /// Counts of the last step's contacts, rows and solver iterations.
   StepStats last_step_stats() const;
   const WorldOptions& options() const;

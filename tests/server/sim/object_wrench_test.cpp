@@ -42,12 +42,7 @@ objects:
 }
 
 TEST(SimObjectWrench, ABoxOnAFootPushesThatFootDownWithItsWeight) {
-  World w(testing::mistral(), testing::scene_from(R"(
-terrain:
-  - {type: plane, name: floor, friction: 0.8}
-objects:
-  - {name: box, size: [0.06, 0.06, 0.06], mass: 2, position: [0.09, 0.11, 0.09], friction: 0.6}
-)"));
+  World w(testing::mistral(), testing::box_on_left_foot());
   for (int k = 0; k < 1000; ++k) w.step();
   const ObjectState& box = w.objects()[0];
   ASSERT_NEAR(box.pose.translation().z(), 0.08, 1e-3);  // on the foot's top (0.05)

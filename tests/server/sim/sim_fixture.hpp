@@ -34,6 +34,16 @@ inline scene::Scene flat_floor() {
   return scene_from("terrain:\n  - {type: plane, name: floor, friction: 0.8}\n");
 }
 
+/// Flat floor and a 2 kg, 6 cm box resting on the left foot's top (it lands there from 1 cm).
+inline scene::Scene box_on_left_foot() {
+  return scene_from(R"(
+terrain:
+  - {type: plane, name: floor, friction: 0.8}
+objects:
+  - {name: box, size: [0.06, 0.06, 0.06], mass: 2, position: [0.09, 0.11, 0.09], friction: 0.6}
+)");
+}
+
 /// A random configuration (nq): base within 1 m of (0, 0, 1), any orientation, joints
 /// uniform within their limits clipped to +-2 rad.
 inline Eigen::VectorXd random_q(const model::Model& m, std::mt19937& rng) {
