@@ -180,12 +180,19 @@ def corniche(robot=MISTRAL, feet_x=0.02, feet_y=0.09, walk_duration=None, plank_
 
 # ---------------------------------------------------------------- carry
 def carry(robot=MISTRAL, feet_x=0.02, feet_y=0.09, box_x=0.34, box_z=0.825, step_height=0.1,
-          duration_scale=1.0, name="carry", base=(0, 0), generated_by=GENERATED_BY):
+          duration_scale=1.0, name="carry", base=(0, 0), generated_by=GENERATED_BY,
+          pedestal_width=0.2):
     """The carry scene's text. Defaults are Mistral's: feet_x/feet_y as in corniche(), box_x and
     box_z the box centre on the pedestal (the pedestal's top follows), step_height the stair
-    step's, duration_scale multiplies every transition's duration."""
+    step's, duration_scale multiplies every transition's duration, pedestal_width the pedestal's
+    y size (0.2 under the 0.3 m box: at 0.28 Mistral's right thigh, beside its face with the
+    weight on the right foot of the first course step, hit it with 1254 N at 15.9 s)."""
     deg = math.pi / 180
-    side = 0.36  # the course's centre line y: the robot side-steps this far left after the lift
+    # the course's centre line y: the robot side-steps this far left after the lift. At 0.36 the
+    # right thigh (0.06 m cylinder, its hip 0.09 m inboard of the sole) came within 0.1 m of
+    # the box's centre line with the weight on the right foot beside the pedestal (knee forward
+    # in its x range), and hit it (a 0.2 m wide pedestal too, at 16.2 s)
+    side = 0.42
     step = (1.0, 1.8, step_height)  # x range and height of the stair step
     slope_deg, slope_len = 12.0, 1.0
     a = slope_deg * deg
@@ -201,7 +208,7 @@ def carry(robot=MISTRAL, feet_x=0.02, feet_y=0.09, box_x=0.34, box_z=0.825, step
            name_line,
            "terrain:",
            "  - {type: plane, name: floor, friction: 0.8}",
-           f"  - {{type: box, name: pedestal, position: [{box_c[0]}, 0, {num(pedestal_h / 2)}], size: [0.2, 0.28, {num(pedestal_h)}], friction: 0.8}}",
+           f"  - {{type: box, name: pedestal, position: [{box_c[0]}, 0, {num(pedestal_h / 2)}], size: [0.2, {num(pedestal_width)}, {num(pedestal_h)}], friction: 0.8}}",
            f"  - {{type: step, name: stair, position: [{(step[0] + step[1]) / 2}, {side}], size: [{step[1] - step[0]:.3f}, 1.2], height: {step[2]}, friction: 0.8}}",
            f"  - {{type: slope, name: slope, start: [{step[1]}, {side}, {step[2]}], length: {slope_len}, width: 1.2, angle_deg: {slope_deg}, friction: 0.8}}",
            f"  - {{type: step, name: landing, position: [{(top_x0 + 4.4) / 2:.7f}, {side}], size: [{4.4 - top_x0:.7f}, 1.2], height: {top_z:.7f}, friction: 0.8}}",
