@@ -464,7 +464,16 @@ struct Controller::Impl {
     snapshot.target_stance = std::min(machine.state().transition + 1, last);
     if (machine.state().finished) snapshot.target_stance = snapshot.stance_index = last;
     snapshot.phase_time = t - machine.state().phase_start;
+    // The CoM the preview plans and the QP tracks: robot + held object (Section IV). Reported
+    // alone, the robot's CoM sat a constant m_o/(m_r + m_o)·(p_o − c_r) ≈ (11, 0, 6) mm off the
+    // plan while the 2 kg box was carried (com_rms 12.7 mm on carry for a ~2 mm tracking error).
     snapshot.com_measured = wbc.data().com;
+    if (const int h = machine.held_object(); h >= 0 && h < static_cast<int>(m.object_pose.size())) {
+      const double mo = scene.objects[static_cast<std::size_t>(h)].mass, mr = wbc.data().mass;
+      snapshot.com_measured =
+          (mr * snapshot.com_measured + mo * m.object_pose[static_cast<std::size_t>(h)].head<3>()) /
+          (mr + mo);
+    }
     snapshot.com_plan = pp.com;
     snapshot.com_velocity_plan = pp.com_velocity;
     snapshot.holding_object = machine.held_object();

@@ -101,7 +101,8 @@ struct Snapshot {
   double time = 0.0;        ///< controller time of the last update, s
   double phase_time = 0.0;  ///< time spent in the current phase, s
   std::string failure;      ///< why the last failure happened ("" if none); stable until next
-  Eigen::Vector3d com_measured = Eigen::Vector3d::Zero();       ///< (3) measured CoM, m
+  /// (3) measured CoM, m: of the robot and the held object while one is held (the plan's model)
+  Eigen::Vector3d com_measured = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_plan = Eigen::Vector3d::Zero();           ///< (3) preview CoM at time, m
   Eigen::Vector3d com_velocity_plan = Eigen::Vector3d::Zero();  ///< (3) m/s
   double lz_dot_wholebody = 0.0;  ///< finite-difference L̇z of the whole-body model, N·m

@@ -186,7 +186,9 @@ TEST(ClosedLoopCarry, PicksUpTheBoxAndCarriesItOverStepAndSlope) {
       r.contact_samples, c.held_time, c.box_final_z, c.hands_box_max, c.box_turn_max);
   EXPECT_TRUE(r.completed) << r.failure;
   EXPECT_FALSE(r.fell);
-  EXPECT_LE(r.com_rms, 0.02);
+  // The CoM of robot + box against the plan of robot + box (1.6 mm measured; 12.7 mm when the
+  // snapshot's CoM was the robot's alone, a constant offset towards the carried box).
+  EXPECT_LE(r.com_rms, 0.005);
   EXPECT_LE(r.friction_ratio(), 0.01);
   // Held to the end without slipping, measured in the simulator against the scene's geometry:
   // the palms grasp 0.045 m from the box's back face, so its centre is 0.15 - 0.045 = 0.105 m
