@@ -12,7 +12,8 @@ target_link_libraries(corniche_core PUBLIC corniche_scene nlohmann_json::nlohman
 
 # The real worlds: Bullet plant and the whole-body brain (needs server/sim and control/wholebody).
 if(TARGET corniche_sim AND TARGET corniche_wholebody)
-  add_library(corniche_core_worlds STATIC bullet_plant.cpp wholebody_brain.cpp world_factory.cpp)
+  add_library(corniche_core_worlds STATIC bullet_plant.cpp controller_config.cpp wholebody_brain.cpp
+    world_factory.cpp)
   corniche_target_defaults(corniche_core_worlds)
   target_link_libraries(corniche_core_worlds PUBLIC corniche_core corniche_sim corniche_wholebody)
   if(TARGET corniche_preview)

@@ -10,8 +10,9 @@ namespace corniche::core {
 JournalWriter::JournalWriter(const std::filesystem::path& file, const JournalHeader& header)
     : out_(file, std::ios::trunc), file_(file) {
   if (!out_) throw std::runtime_error(file.string() + ": cannot write the journal");
-  const nlohmann::json h{
+  nlohmann::json h{
       {"corniche_journal", 1}, {"robot", header.robot}, {"scene", header.scene}, {"dt", header.dt}};
+  if (!header.controller.empty()) h["controller"] = header.controller;
   out_ << h.dump() << '\n' << std::flush;
 }
 
@@ -48,6 +49,7 @@ Journal read_journal(const std::filesystem::path& file) {
         j.header.robot = v.value("robot", "");
         j.header.scene = v.value("scene", "");
         j.header.dt = v.value("dt", 0.001);
+        j.header.controller = v.value("controller", "");
       } else if (v.contains("end_tick")) {
         j.end_tick = v["end_tick"].get<std::uint64_t>();
         j.state_hash = v.value("state_hash", "");

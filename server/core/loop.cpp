@@ -116,7 +116,8 @@ struct Loop::Impl {
     }
     if (!config.journal.empty()) {
       journal = std::make_unique<JournalWriter>(
-          config.journal, JournalHeader{config.robot_file, scene_file.string(), dt});
+          config.journal,
+          JournalHeader{config.robot_file, scene_file.string(), dt, config.controller_text});
     }
   }
 

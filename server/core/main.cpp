@@ -6,11 +6,14 @@
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <thread>
 
+#include "control/wholebody/config_file.hpp"
 #include "proto/dds.hpp"
+#include "server/core/controller_config.hpp"
 #include "server/core/journal.hpp"
 #include "server/core/loop.hpp"
 #include "server/core/report.hpp"
@@ -77,15 +80,22 @@ int main(int argc, char** argv) {
   app.add_option("--state-rate", state_rate,
                  "state publication rate, Hz of sim time (<= physics rate)")
       ->capture_default_str();
-  app.add_option("--controller", controller, "wholebody | hold (hold the initial posture)")
-      ->check(CLI::IsMember({"wholebody", "hold"}))
+  app.add_option("--controller", controller,
+                 "wholebody | hold (hold the initial posture) | FILE.yaml: the whole-body "
+                 "controller with the weights, gains, dampers and rates of FILE (every key "
+                 "optional; assets/controller/README.md). Precedence: defaults < the robot "
+                 "description's controller: section < FILE < --wbc-period")
       ->capture_default_str();
-  int wbc_period = wholebody::ControllerConfig{}.wbc_period_steps;
+  bool print_controller_config = false;
+  app.add_flag("--print-controller-config", print_controller_config,
+               "print the whole-body configuration this run would use (defaults, robot section, "
+               "--controller FILE, --wbc-period) as a controller file to edit, then exit");
+  int wbc_period = 0;
   app.add_option("--wbc-period", wbc_period,
-                 "whole-body QP every N physics steps (the joint command is integrated at the "
-                 "physics rate in between; a replay needs the same N)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+                 "whole-body QP every N physics steps, over the configuration's "
+                 "wbc_period_steps (default 1; the joint command is integrated at the physics "
+                 "rate in between)")
+      ->check(CLI::Range(1, 100));
   app.add_flag("--no-joint-states", no_joint_states, "do not publish rt/joint_states");
   app.add_option("--assets", assets, "assets folder (scenes/<name>.yaml)")->capture_default_str();
   app.add_option("--web-root", web_root, "folder served over HTTP")->capture_default_str();
@@ -155,10 +165,41 @@ int main(int argc, char** argv) {
     spec.robot = robot;
     spec.brain = controller == "hold" ? core::BrainKind::Hold : core::BrainKind::Wholebody;
     spec.assets_dir = assets;
-    spec.controller.wbc_period_steps = wbc_period;
+    if (controller != "hold" && controller != "wholebody") {
+      if (!std::filesystem::is_regular_file(controller))
+        throw std::runtime_error("--controller '" + controller +
+                                 "': not wholebody or hold, and no such controller file");
+      spec.controller_sources.file = controller;
+    }
+    if (app.count("--wbc-period")) spec.controller_sources.wbc_period_steps = wbc_period;
+    if (replayed && !replayed->header.controller.empty()) {
+      // the recorded configuration is the one that produced the journal's ticks
+      if (!spec.controller_sources.file.empty() || app.count("--wbc-period"))
+        throw std::runtime_error(replay +
+                                 ": the journal records its controller configuration; a replay "
+                                 "takes no --controller FILE or --wbc-period");
+      spec.controller_sources.journal_text = replayed->header.controller;
+    }
     // the journal names the resolved scene file, so a replay does not depend on the folder
-    core::Loop loop(cfg, core::make_world_factory(spec),
-                    core::resolve_scene(scene, spec.assets_dir));
+    const std::filesystem::path scene_file = core::resolve_scene(scene, spec.assets_dir);
+    // this run's whole-body configuration (each world resolves it the same way for its robot)
+    const core::ResolvedController resolved = core::resolve_controller_config(
+        spec.controller_sources, core::robot_file_for(spec, scene_file));
+    if (print_controller_config) {
+      std::cout << "# corniche-server --print-controller-config: layers";
+      for (const std::string& l : resolved.layers)
+        std::cout << (&l == &resolved.layers[0] ? " " : " < ") << l;
+      std::cout << "\n" << wholebody::write_controller_config(resolved.config);
+      return 0;
+    }
+    nlohmann::json report_extra{
+        {"brain", spec.brain == core::BrainKind::Hold ? "hold" : "wholebody"}};
+    if (spec.brain == core::BrainKind::Wholebody) {
+      cfg.controller_text = wholebody::write_controller_config(resolved.config);
+      report_extra["controller"] = core::controller_json(resolved.config);
+      report_extra["controller_layers"] = resolved.layers;
+    }
+    core::Loop loop(cfg, core::make_world_factory(spec), scene_file);
     if (replayed) loop.schedule(replayed->entries);
 
     dds::BridgeOptions bo;
@@ -197,7 +238,7 @@ int main(int argc, char** argv) {
     spdlog::info("stopped ({}): {} ticks, sim {:.3f} s, realtime factor {:.2f}, hash {}",
                  result.stop_reason, result.ticks, result.sim_time_s, result.realtime_factor,
                  result.state_hash);
-    if (!report.empty()) core::write_report(report, result);
+    if (!report.empty()) core::write_report(report, result, report_extra);
     if (replayed) {
       if (replayed->state_hash && *replayed->state_hash != result.state_hash) {
         std::cerr << "corniche-server: replay diverged: final state hash " << result.state_hash

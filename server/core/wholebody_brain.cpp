@@ -191,8 +191,8 @@ void WholebodyBrain::refresh_stances() {
 
 BrainTimings WholebodyBrain::timings() const {
   const wholebody::Timings t = controller_.timings();
-  return BrainTimings{t.wbc_ms_median, t.wbc_ms_p99, t.preview_ms_median, t.wbc_ms_total,
-                      t.preview_ms_total};
+  return BrainTimings{t.wbc_ms_median,    t.wbc_ms_p99, t.preview_ms_median, t.wbc_ms_total,
+                      t.preview_ms_total, t.wbc_cycles, t.preview_replans};
 }
 
 }  // namespace corniche::core

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -86,6 +87,7 @@ struct BrainStatus {
 struct BrainTimings {
   double wbc_ms_median = 0.0, wbc_ms_p99 = 0.0, preview_ms_median = 0.0;
   double wbc_ms_total = 0.0, preview_ms_total = 0.0;  ///< sums over the run (time split)
+  std::size_t wbc_cycles = 0, preview_replans = 0;    ///< whole-body QP steps and replans run
 };
 
 /// The controller side of a world.

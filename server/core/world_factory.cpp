@@ -22,6 +22,13 @@ std::filesystem::path resolve_scene(const std::string& name_or_file,
   throw std::runtime_error("scene '" + name_or_file + "': no such file, and no " + named.string());
 }
 
+std::filesystem::path robot_file_for(const WorldSpec& spec,
+                                     const std::filesystem::path& scene_file) {
+  if (!spec.robot.empty()) return spec.robot;
+  return scene::load_scene(resolve_scene(scene_file.string(), spec.assets_dir))
+      .robot.description_file;
+}
+
 WorldFactory make_world_factory(WorldSpec spec) {
   auto robots = std::make_shared<std::map<std::string, std::shared_ptr<model::RobotDescription>>>();
   return [spec, robots](const std::filesystem::path& scene_name) {
@@ -41,7 +48,10 @@ WorldFactory make_world_factory(WorldSpec spec) {
     w.scene = scene;
     w.plant = std::make_unique<BulletPlant>(*robot, *scene, spec.sim);
     if (spec.brain == BrainKind::Wholebody) {
-      w.brain = std::make_unique<WholebodyBrain>(*robot, scene, spec.controller);
+      // defaults < the robot's controller: section < --controller FILE < flags
+      const ResolvedController c =
+          resolve_controller_config(spec.controller_sources, robot_file, spec.controller);
+      w.brain = std::make_unique<WholebodyBrain>(*robot, scene, c.config);
     } else {
       w.brain = std::make_unique<HoldBrain>(scene, surfaces);
     }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/wholebody/config.hpp"
+#include "server/core/controller_config.hpp"
 #include "server/core/world.hpp"
 #include "server/sim/world.hpp"
 
@@ -22,8 +23,16 @@ struct WorldSpec {
   BrainKind brain = BrainKind::Wholebody;
   std::filesystem::path assets_dir;  ///< where `scenes/<name>.yaml` are looked up
   sim::WorldOptions sim;
-  wholebody::ControllerConfig controller;  ///< the whole-body brain's configuration (rates, ...)
+  /// The whole-body brain's defaults; each world applies its robot's `controller:` section and
+  /// then `controller_sources` over them (resolve_controller_config).
+  wholebody::ControllerConfig controller;
+  ControllerSources controller_sources;
 };
+
+/// The robot description a world of `spec` uses for `scene_file`: spec.robot, else the one the
+/// scene names (loads the scene).
+std::filesystem::path robot_file_for(const WorldSpec& spec,
+                                     const std::filesystem::path& scene_file);
 
 /// The scene file for `name_or_file`: a bare name (no folder, no extension) is
 /// `<assets_dir>/scenes/<name>.yaml` when that exists (so `--scene corniche` run from `build/bin`

@@ -9,6 +9,11 @@ if(TARGET corniche_core_worlds)
     SOURCES resolve_scene_test.cpp
     LIBS corniche_core_worlds
     LABELS server TIMEOUT 60)
+  # the controller configuration's layers, report and journal fields
+  corniche_add_test(NAME server_core_controller_config_test
+    SOURCES controller_config_test.cpp
+    LIBS corniche_core_worlds
+    LABELS server TIMEOUT 60)
 endif()
 
 # its own binary: it interposes malloc (tests/support/allocation_counter)
@@ -28,6 +33,31 @@ if(TARGET corniche-server)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
   set_tests_properties(server_core_until_done_flat PROPERTIES
     LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()
+
+# The flat walk with a controller file (assets/controller/fast.yaml: the QP at 200 Hz, torques
+# eliminated) and --wbc-period 2 over it: the report records the configuration the layers gave
+# (the flag's period, the file's formulation) and the QP ran once every 2 steps.
+if(TARGET corniche-server)
+  add_test(NAME server_core_until_done_flat_controller_file
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=assets/scenes/flat.yaml -DCONTROLLER=assets/controller/fast.yaml
+            -DEXTRA_ARGS=--wbc-period$<SEMICOLON>2
+            -DEXPECT_WBC_PERIOD=2 -DEXPECT_ELIMINATE_TORQUES=true
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/flat_controller_file_report.json
+            -DDOMAIN=80 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  set_tests_properties(server_core_until_done_flat_controller_file PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+  # --controller FILE / --print-controller-config errors, round trip and journal replay
+  add_test(NAME server_core_controller_file
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server> -DDOMAIN=81
+            -DWORKDIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/controller_file
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_file.cmake)
+  set_tests_properties(server_core_controller_file PROPERTIES
+    LABELS server TIMEOUT 120
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
 
@@ -87,6 +117,17 @@ if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvr
   # 11.5 s simulated, ~2 s wall (needs server/sim/shapes.cpp's exact mesh hulls, b669419)
   set_tests_properties(server_core_until_done_jvrc1_flat PROPERTIES
     LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+  add_test(NAME server_core_until_done_jvrc1_corniche
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=tests/closed_loop/data/jvrc1_corniche.yaml
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/jvrc1_corniche_report.json
+            -DDOMAIN=67 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  # Disabled with ClosedLoopJvrc1.DISABLED_Corniche (tests/closed_loop/jvrc1_test.cpp says why):
+  # JVRC-1 falls in the first palm placement / the ridge shuffle.
+  set_tests_properties(server_core_until_done_jvrc1_corniche PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 600 DISABLED TRUE
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
   add_test(NAME server_core_until_done_jvrc1_carry
     COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>

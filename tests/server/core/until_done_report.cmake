@@ -1,7 +1,13 @@
 # Runs `corniche-server --scene SCENE --clock fast --until-done --report REPORT --http 0` (its own
 # DDS domain and instance) and checks its exit status and the acceptance fields of the report.
 # Usage: cmake -DSERVER=.. -DSCENE=.. -DREPORT=.. -DDOMAIN=.. -DWORKDIR=.. [-DLZ_CSV=..]
+#        [-DROBOT=FILE.yaml] [-DCONTROLLER=FILE.yaml] [-DEXTRA_ARGS=--wbc-period;5]
+#        [-DEXPECT_WBC_PERIOD=N] [-DEXPECT_ELIMINATE_TORQUES=true|false]
 #        -P until_done_report.cmake
+# ROBOT and CONTROLLER are passed as --robot and --controller, EXTRA_ARGS as they are (a CMake
+# list). EXPECT_WBC_PERIOD checks the report's controller.wbc_period_steps and that the QP ran
+# once every N physics steps (wbc_cycles = ceil(ticks / N)); EXPECT_ELIMINATE_TORQUES checks
+# controller.eliminate_torques.
 # With LZ_CSV, the run also writes the Fig. 5 CSV (--lz-csv) and its rows are checked against the
 # report: one row per physics step while a plan exists, up to the report's simulated time.
 foreach(v SERVER SCENE REPORT DOMAIN WORKDIR)
@@ -11,9 +17,18 @@ foreach(v SERVER SCENE REPORT DOMAIN WORKDIR)
 endforeach()
 file(REMOVE "${REPORT}")  # a stale report must not pass
 set(extra "")
+if(DEFINED ROBOT)
+  list(APPEND extra --robot "${ROBOT}")
+endif()
+if(DEFINED CONTROLLER)
+  list(APPEND extra --controller "${CONTROLLER}")
+endif()
+if(DEFINED EXTRA_ARGS)
+  list(APPEND extra ${EXTRA_ARGS})
+endif()
 if(DEFINED LZ_CSV)
   file(REMOVE "${LZ_CSV}")
-  set(extra --lz-csv "${LZ_CSV}")
+  list(APPEND extra --lz-csv "${LZ_CSV}")
 endif()
 execute_process(
   COMMAND "${SERVER}" --scene "${SCENE}" --clock fast --until-done --report "${REPORT}" --http 0
@@ -54,6 +69,26 @@ foreach(key sim_time_s wbc_ms_median wbc_ms_p99 preview_ms_median realtime_facto
     string(APPEND failures "${key} is ${value}, expected > 0\n")
   endif()
 endforeach()
+# the configuration the run used, as the report records it
+if(DEFINED EXPECT_WBC_PERIOD)
+  string(JSON period GET "${json}" controller wbc_period_steps)
+  if(NOT period EQUAL EXPECT_WBC_PERIOD)
+    string(APPEND failures "controller.wbc_period_steps is ${period}, expected ${EXPECT_WBC_PERIOD}\n")
+  endif()
+  string(JSON ticks GET "${json}" ticks)
+  string(JSON cycles GET "${json}" wbc_cycles)
+  math(EXPR want_cycles "(${ticks} + ${EXPECT_WBC_PERIOD} - 1) / ${EXPECT_WBC_PERIOD}")
+  if(NOT cycles EQUAL want_cycles)
+    string(APPEND failures
+      "wbc_cycles is ${cycles} for ${ticks} ticks, expected ${want_cycles} (one QP every ${EXPECT_WBC_PERIOD} steps)\n")
+  endif()
+endif()
+if(DEFINED EXPECT_ELIMINATE_TORQUES)
+  string(JSON elim GET "${json}" controller eliminate_torques)  # ON / OFF
+  if((elim AND NOT EXPECT_ELIMINATE_TORQUES) OR (NOT elim AND EXPECT_ELIMINATE_TORQUES))
+    string(APPEND failures "controller.eliminate_torques is ${elim}, expected ${EXPECT_ELIMINATE_TORQUES}\n")
+  endif()
+endif()
 if(DEFINED LZ_CSV)
   file(STRINGS "${LZ_CSV}" rows)
   list(LENGTH rows n)
