@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "control/model/robot_description.hpp"
 #include "control/scene/scene.hpp"
@@ -81,6 +82,26 @@ inline void check_fall(const sim::World& world, const model::RobotDescription& r
                       " s (stances " + std::to_string(s.stance_index) + "->" +
                       std::to_string(s.target_stance) + ")";
     }
+  }
+}
+
+/// The other half of the "only planned links touch the environment": a robot link that
+/// carries no contact surface (a thigh, a forearm, a shin) has no planned contact, so the
+/// terrain or an object pressing it with at least kTouchForce (N, normal, summed over the
+/// pair's points: sim::World::link_touches) is a fall, brief impacts included (a knee hitting a
+/// pedestal is a collision the plan did not foresee). Links with a surface are check_fall's.
+/// Sets r.fell and r.fall_reason.
+inline void check_link_touches(const sim::World& world, const model::RobotDescription& robot,
+                               RunResult& r) {
+  static thread_local std::vector<sim::LinkTouch> touches;  // reused: no allocation per step
+  world.link_touches(touches);
+  for (const sim::LinkTouch& t : touches) {
+    if (t.surface >= 0 || t.normal_force < kTouchForce || r.fell) continue;
+    r.fell = true;
+    r.fall_reason = "unplanned contact: link " +
+                    robot.model.bodies[static_cast<std::size_t>(t.body)].name + " pressed by " +
+                    t.touching + " with " + std::to_string(t.normal_force) + " N at t " +
+                    std::to_string(world.time()) + " s";
   }
 }
 
@@ -170,6 +191,7 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
           s.failure.c_str());
     r.min_base_height = std::min(r.min_base_height, world.q()(2));
     check_fall(world, robot, s, r);
+    check_link_touches(world, robot, r);
     account_step(world, robot, s, r);
     if (s.status == wholebody::Status::Completed) {
       r.completed = true;
