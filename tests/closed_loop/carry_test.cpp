@@ -135,6 +135,7 @@ CarryRun run_carry(const cs::Scene& scene, const cw::ControllerConfig& config, d
           s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), box.x(), box.y(), box.z(),
           s.holding_object, s.failure.c_str());
     cl::check_fall(world, robot, s, r);
+    cl::check_link_touches(world, robot, r);
     cl::account_step(world, robot, s, r);
     if (s.holding_object >= 0) {
       if (out.picked_at_stance < 0) out.picked_at_stance = s.stance_index;
@@ -310,6 +311,7 @@ TEST(ClosedLoopCarry, PickupOnCommandLiftsTheBoxAndReleasePutsItBack) {
     }
     ASSERT_NE(s.status, cw::Status::Failed) << s.failure;
     cl::check_fall(world, robot, s, fall);
+    cl::check_link_touches(world, robot, fall);
     ASSERT_FALSE(fall.fell) << fall.fall_reason;
     if (s.holding_object == 0 && t_picked < 0.0) t_picked = world.time();
     // The preview's model mass (Section IV): robot + box while held, the robot alone once the

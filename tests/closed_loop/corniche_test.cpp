@@ -107,6 +107,7 @@ CornicheRun run_corniche(const cm::RobotDescription& robot, const cs::Scene& sce
       std::printf("\n");
     }
     cl::check_fall(world, robot, s, r);
+    cl::check_link_touches(world, robot, r);
     cl::account_step(world, robot, s, r);
     const auto& contacts = world.contacts();
     // The palm on the plank while the soles in contact are all over the ridge (by FK of the
