@@ -9,21 +9,38 @@ namespace corniche::wholebody {
 struct TaskWeights {
   double com_xy = 200.0;  ///< CoM position/velocity, x and y (paper: 200)
   double com_z = 20.0;    ///< CoM position/velocity, z (paper: 20)
-  /// Angular momentum about x, y. The paper uses 1; with it (tracking the preview's L, or
-  /// regulating L to 0) our flat walk in Bullet drifts sideways and falls after ~6 s, while
-  /// without it it completes, so the default is 0 (the paper also disables it in V-B).
-  double momentum_xy = 0.0;
+  /// Angular momentum about the CoM, x and y (paper: 1), in Tasks/mc_rtc's units: the task is
+  /// A_G,ang q̈ + Ȧ_G,ang v = L̇* with the centroidal momentum matrix (kg m²/s² rows, not
+  /// normalised by mass or inertia), as tasks::MomentumTask (eval = h* − h from
+  /// rbd::CentroidalMomentumMatrix). HRP-2 and Mistral both weigh ~58 kg, so the paper's 1 on
+  /// that task is the same trade-off against the CoM task (200 on m/s²) for us: 1 N m of L̇
+  /// error costs as much as 0.07 m/s² of CoM acceleration error. Measured (13 Dec): with 1 and
+  /// no base_orientation task, flat_long falls at 15.1 s: regulating L makes the torso drift
+  /// (the swing foot sweeps an area about the CoM each step, so L ≈ 0 forces a net body
+  /// rotation: chest_pitch reaches its −0.19 rad limit, the base pitches 0.3–0.6 rad and the
+  /// CoM sinks from 0.76 to 0.57 m); with base_orientation 2 every scene completes (see there).
+  double momentum_xy = 1.0;
   double lz_dot = 0.0;  ///< track the preview's L̇z (future-work option; 0 = off)
-  /// Posture (paper: 2). Ours acts on q̈ of all 30 joints and the base orientation in rad/s²
-  /// (kp 25, kd 10), against the CoM task in m/s²; at 2 it pulls the legs to the stance
-  /// posture hard enough that the 0.25 m steps of flat_long let the CoM drift sideways
-  /// (L_x builds up in single support) and the robot falls at 3.6 s (the QP then failed on the
-  /// dampers). At 0.2 flat_long completes (CoM RMS 1.9 mm) and flat improves (1.5 vs 1.75 mm).
-  /// Scale check (13 Dec, 10:33): mc_rtc's PostureTask defaults to stiffness 1 (damping 2), so
-  /// the paper's 2 may mean 2 at kp 1; measured: weight 2 with kp 1 / kd 2 still falls on
-  /// flat_long (base 0.40 m over the soles at 7.7 s, CoM RMS 9 mm until then), so the gain scale
-  /// is not the whole reason; not yet understood, the default stays 0.2 at kp 25 / kd 10.
+  /// Posture (paper: 2), the joints only as mc_rtc's PostureTask (q̈ in rad/s², kp 25, kd 10).
+  /// At 2 the long walk fails whatever the gains, with momentum_xy 1 and base_orientation 2
+  /// (flat_long, eq. (18) at 1 kHz, 13 Dec): kp 25 / kd 10 QP infeasible at 2.95 s; mc_rtc's
+  /// default stiffness kp 1 / kd 2 falls at 7.65 s; kp 1 / kd 0.2 at 10.35 s; kp 0.25 / kd 1 at
+  /// 7.9 s. Even a near-zero set-point falls, which points at the weight itself: 2 on q̈ of 30
+  /// joints is a heavy acceleration penalty against the swing (tens of rad/s² on the swing leg).
+  /// Without the momentum task, weight 2 at kp 25 lets the plan drift sideways (measured L_x RMS
+  /// 1.2–1.6 against 0.65 kg m²/s at 0.2; CoM y 0.13 m at 7 s) and falls at 9.6 s. At 0.2 all
+  /// scenes pass.
   double posture = 0.2;
+  /// Base (free-flyer) orientation to the stance posture's, on its 3 rotational dof, rad/s².
+  /// Not a row of the paper's table: mc_rtc's PostureTask has no free-flyer rows (Tasks zeroes
+  /// them), so this is a separate body-orientation task, weighted as the paper's posture (2).
+  /// It is what holds the torso against the drift that momentum regulation causes (above):
+  /// momentum_xy 1 with it, at N = 1 eq. (18), flat_long 44.1 s CoM RMS 1.9 mm, corniche 74.1 s
+  /// 0.7 mm, carry 45.8 s 13.1 mm (box held), JVRC-1 flat 2.0 mm (closed-loop gtests, 13 Dec);
+  /// at N = 5 with the reduced QP (closed_loop::run): flat_long 1.8 mm, corniche 0.7 mm,
+  /// carry 13.1 mm, JVRC-1 flat 2.0 mm. The corniche passes with the momentum task on, so the
+  /// paper's V-B switch (WholeBodyReference::momentum_task off) is not needed.
+  double base_orientation = 2.0;
   double target_position = 20.0;      ///< contact target position (paper: 20)
   double target_orientation = 150.0;  ///< contact target orientation (paper: 150)
   double wrist_force = 1e-3;        ///< holding force on both wrists, per N² of normal force error
@@ -40,7 +57,8 @@ struct TaskGains {
   /// True: the momentum task tracks the preview's L and L̇; false: it regulates L to zero
   /// (the preview's own reference, Section III-C), with L̇* = −kd L.
   bool momentum_from_plan = true;
-  double posture_kp = 25.0, posture_kd = 10.0;  ///< posture
+  double posture_kp = 25.0, posture_kd = 10.0;  ///< posture (joints)
+  double base_kp = 25.0, base_kd = 10.0;        ///< base orientation
   double target_kp = 400.0, target_kd = 40.0;   ///< contact targets / swing tracking
   double contact_kd = 20.0;                     ///< drift damping on non-sliding contacts
 };
@@ -76,22 +94,21 @@ struct MachineSettings {
 struct ControllerConfig {
   double physics_dt = 1e-3;        ///< s, the simulator's step
   /// Whole-body QP every N physics steps (1 = 1 kHz); in between the joint command is integrated
-  /// at the physics rate from the last q̈. N = 5 (200 Hz, the paper's HRP-2 rate) completes all
-  /// four server scenes (corniche-server --until-done --wbc-period 5, reduced QP: flat 1.49 mm,
-  /// flat_long 1.86 mm, corniche 0.67 mm / 0 %, carry 12.55 mm / 0.05 %) and the corniche
-  /// closed-loop gtest, but the carry gtest falls at 34.5 s (stance 33, slope), and with eq. (18)
-  /// the carry server run fails at 40.8 s (N = 2, 4 also fail carry): 1 stays the default.
-  int wbc_period_steps = 1;
+  /// at the physics rate from the last q̈. Default 5: 200 Hz, the paper's HRP-2 rate ("lower-level
+  /// control in less than 5 ms"), which the issue's 10x real time needs. Carry used to fail at
+  /// N > 1 (the box slipped and turned in the palms; fixed by re-anchoring the grasp at every
+  /// transition, stance_machine.cpp); every enabled closed-loop and until_done test passes at 5.
+  int wbc_period_steps = 5;
   int preview_period_steps = 100;  ///< preview replan every N physics steps (10 Hz)
   /// True: the QP is linearised at the internally integrated joint state (mc_rtc's open loop,
   /// best with the position-PD loop); false: at the measured state.
   bool internal_joint_state = true;
-  /// True: the whole-body QP on (q̈, λ) with τ eliminated (wholebody_qp.hpp; 2.4x fewer
-  /// instructions per step on flat, same q̈, λ, τ to 1e-8 per step); false: eq. (18) with τ
-  /// variables. Default false for now: in the carry closed-loop gtest the reduced path ends
-  /// with the box dropped (hands-box 0.51 m) while eq. (18) holds it (0.19 m): the grasp is
-  /// sensitive to solution differences below the solver tolerance; not yet understood.
-  bool eliminate_torques = false;
+  /// True (default): the whole-body QP on (q̈, λ) with τ eliminated (wholebody_qp.hpp; 2.4x
+  /// fewer instructions per step on flat, same q̈, λ, τ to 1e-8 per step); false: eq. (18) with
+  /// τ variables (the reference path). The carry gtest once ended with the box dropped on the
+  /// reduced path only: the box was slipping in the grasp with both (turned 0.8 rad, 9 cm down
+  /// the palms with eq. (18)), and which run lost it was chance; fixed at its cause (above).
+  bool eliminate_torques = true;
   TaskWeights weights;
   TaskGains gains;
   DamperSettings dampers;

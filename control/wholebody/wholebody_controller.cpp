@@ -141,7 +141,8 @@ void WholeBodyController::fill_tasks(const Eigen::Ref<const Eigen::VectorXd>& q,
   com.rhs.head<3>() = a_com - (mr / mt) * data_.com_acc_bias;
   com.weight.head<3>() << w.com_xy, w.com_xy, w.com_z;
 
-  // Angular momentum about the CoM (x, y) and optionally L̇z (Section VI's suggestion).
+  // Angular momentum about the CoM (x, y) and optionally L̇z (Section VI's suggestion): rows of
+  // the centroidal momentum matrix, kg m²/s² as tasks::MomentumTask (see TaskWeights).
   TaskInput& mom = in.tasks[1];
   const double wxy = ref.momentum_task ? w.momentum_xy : 0.0;
   mom.active = wxy > 0.0 || w.lz_dot > 0.0;
@@ -177,10 +178,12 @@ void WholeBodyController::fill_tasks(const Eigen::Ref<const Eigen::VectorXd>& q,
         Eigen::Vector3d::Constant(ft.orientation_weight);
   }
 
-  // Posture: joints to the stance configuration, base orientation to its orientation.
+  // Posture (mc_rtc's PostureTask: the joints to the stance configuration, rad/s²) and the base
+  // orientation task (the free-flyer's rotation to the stance's, own weight and gains; see
+  // TaskWeights::base_orientation). The base translation is left to the CoM task.
   in.posture_weight.setZero();
   in.posture_rhs.setZero();
-  if (ref.posture.size() == model_.nq && w.posture > 0.0) {
+  if (ref.posture.size() == model_.nq && (w.posture > 0.0 || w.base_orientation > 0.0)) {
     const int nj = model_.nj;
     in.posture_rhs.tail(nj) =
         k.posture_kp * (ref.posture.tail(nj) - q.tail(nj)) - k.posture_kd * v.tail(nj);
@@ -189,8 +192,8 @@ void WholeBodyController::fill_tasks(const Eigen::Ref<const Eigen::VectorXd>& q,
     const Eigen::Quaterniond qr(ref.posture(6), ref.posture(3), ref.posture(4), ref.posture(5));
     const Eigen::Vector3d e =
         rotation_log(qb.toRotationMatrix().transpose() * qr.toRotationMatrix());
-    in.posture_rhs.segment<3>(3) = k.posture_kp * e - k.posture_kd * v.segment<3>(3);
-    in.posture_weight.segment<3>(3).setConstant(w.posture);
+    in.posture_rhs.segment<3>(3) = k.base_kp * e - k.base_kd * v.segment<3>(3);
+    in.posture_weight.segment<3>(3).setConstant(w.base_orientation);
   }
   in.object_acc_weight = ref.has_object ? w.object_com_penalty : 0.0;
 }

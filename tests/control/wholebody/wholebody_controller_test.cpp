@@ -323,3 +323,73 @@ TEST_F(Mistral, ReducedAndFullFormulationsAgree) {
     expect_formulations_agree(*robot, config, q, v, ref);
   }
 }
+
+// The angular momentum task is about the CoM with the centroidal momentum matrix, in kg m²/s²
+// (tasks::MomentumTask's units): standing still with a momentum reference L_ref, the solution's
+// L̇, recomputed by Newton–Euler about the CoM from the solved contact wrenches (gravity has no
+// moment there), is L̇* = kd (L_ref − L) on x, y; without the task it stays ~0.
+TEST_F(Mistral, MomentumTaskSetsTheCentroidalMomentumRateOfTheContactWrenches) {
+  const cm::Model& m = robot->model;
+  const Eigen::VectorXd q = robot->q_half_sitting;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  auto ref = standing_reference(q);
+  ref.angular_momentum << 0.3, -0.2, 0.0;  // kg m²/s; L = 0 at rest
+  const auto rate_from_wrenches = [&](cw::ControllerConfig config) {
+    cw::WholeBodyController wbc(m, *robot, config);
+    const auto r = wbc.step(q, v, ref, 1e-3);
+    EXPECT_EQ(r.status, corniche::qp::Status::Optimal) << r.message;
+    const Eigen::Vector3d c = wbc.data().com;
+    Eigen::Vector3d Ld = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 2; ++i) {
+      const auto& X = wbc.data().X_world_frame[static_cast<std::size_t>(
+          robot->contacts[static_cast<std::size_t>(i)].frame_id)];
+      const cw::Vector6d w = wbc.contact_wrench(i);
+      Ld += (X.p - c).cross(X.R * w.head<3>()) + X.R * w.tail<3>();
+    }
+    return Ld;
+  };
+  // A changing L moves the body, so the posture and base orientation tasks (q̈ = 0 wanted) are
+  // off here; the CoM task stays (its c̈ = 0 is compatible: moments come from the CoPs).
+  cw::ControllerConfig config;
+  config.weights.momentum_xy = 1.0;
+  config.weights.posture = config.weights.base_orientation = 0.0;
+  const Eigen::Vector3d Ld = rate_from_wrenches(config);
+  const double kd = config.gains.momentum_kd;
+  EXPECT_NEAR(Ld.x(), kd * 0.3, 1e-3 * kd * 0.3) << Ld.transpose();
+  EXPECT_NEAR(Ld.y(), kd * -0.2, 1e-3 * kd * 0.2) << Ld.transpose();
+  // Without the task (posture and base orientation back) nothing asks for a rate.
+  config = cw::ControllerConfig{};
+  config.weights.momentum_xy = 0.0;
+  EXPECT_LT(rate_from_wrenches(config).head<2>().norm(), 0.05);
+}
+
+// The base orientation task acts on the free-flyer's rotation in its own (local) axes: with the
+// stance posture's base turned by θ about a local axis and only this task weighted, the base
+// angular acceleration is kp θ axis (v = 0), the feet held by the contacts.
+TEST_F(Mistral, BaseOrientationTaskTurnsTheBaseTowardsTheStanceOrientation) {
+  const cm::Model& m = robot->model;
+  const Eigen::VectorXd q = robot->q_half_sitting;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  auto ref = standing_reference(q);
+  const Eigen::Vector3d axis = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
+  const double theta = 0.04;
+  const Eigen::Quaterniond qb(q(6), q(3), q(4), q(5));
+  const Eigen::Quaterniond qr = qb * Eigen::Quaterniond(Eigen::AngleAxisd(theta, axis));
+  ref.posture.segment<4>(3) << qr.x(), qr.y(), qr.z(), qr.w();
+  cw::ControllerConfig config;
+  config.weights.com_xy = config.weights.com_z = 0.0;
+  config.weights.momentum_xy = config.weights.posture = 0.0;
+  config.weights.base_orientation = 1e3;
+  cw::WholeBodyController wbc(m, *robot, config);
+  const auto r = wbc.step(q, v, ref, 1e-3);
+  ASSERT_EQ(r.status, corniche::qp::Status::Optimal) << r.message;
+  const Eigen::Vector3d expected = config.gains.base_kp * theta * axis;
+  EXPECT_LT((wbc.qdd().segment<3>(3) - expected).norm(), 1e-3 * expected.norm())
+      << wbc.qdd().segment<3>(3).transpose() << " vs " << expected.transpose();
+  // With the task off the base hardly turns (the joint posture is met: q is the stance's).
+  config.weights.base_orientation = 0.0;
+  config.weights.posture = 0.2;
+  cw::WholeBodyController off(m, *robot, config);
+  ASSERT_EQ(off.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
+  EXPECT_LT(off.qdd().segment<3>(3).norm(), 1e-2 * expected.norm());
+}
