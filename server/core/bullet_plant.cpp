@@ -55,6 +55,14 @@ void BulletPlant::measure(PlantState& out) const {
   out.base_twist.head<3>().noalias() = X_base.rotation() * v.head<3>();
   out.base_twist.tail<3>().noalias() = X_base.rotation() * v.segment<3>(3);
 
+  // links that carry a contact surface are the surfaces' business (contacts, friction check)
+  world_.link_touches(touches_);
+  out.link_touches.clear();
+  for (const sim::LinkTouch& t : touches_)
+    if (t.surface < 0)
+      out.link_touches.push_back(
+          {m.bodies[static_cast<std::size_t>(t.body)].name, t.touching, t.normal_force});
+
   const auto& bodies = world_.body_poses();
   out.link_poses.resize(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) out.link_poses[i] = to_pose(bodies[i]);

@@ -31,6 +31,7 @@ class BulletPlant final : public Plant {
   sim::World world_;
   RobotLayout layout_;
   mutable model::Data data_;
+  mutable std::vector<sim::LinkTouch> touches_;  ///< reused by measure()
 };
 
 }  // namespace corniche::core

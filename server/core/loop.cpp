@@ -100,6 +100,7 @@ struct Loop::Impl {
   int last_stance = 0;
   std::string last_held;
   bool last_feasible = true, fell = false, done_reported = false;
+  std::string fall_reason;
   double initial_height = 1.0, ground_z = 0.0;
   double com_err_sq = 0.0;
   std::uint64_t com_samples = 0, contact_steps = 0, cone_violations = 0;
@@ -147,6 +148,7 @@ struct Loop::Impl {
     last_held.clear();
     last_feasible = true;
     fell = false;
+    fall_reason.clear();
     done_reported = false;
     // the fall reference: the terrain under the base (else the lowest link)
     const auto& b = state.base.position;
@@ -206,7 +208,17 @@ struct Loop::Impl {
     last_feasible = feasible;
     if (!fell && state.base.position.z() - ground_z < config.fall_height_ratio * initial_height) {
       fell = true;
-      emit(EventKind::FallDetected, b.active_stance, {}, "the base is below half its height");
+      fall_reason = "the base is below half its height";
+      emit(EventKind::FallDetected, b.active_stance, {}, fall_reason);
+    }
+    for (const LinkTouch& t : state.link_touches) {
+      if (fell || t.normal_force < config.touch_force) continue;
+      fell = true;
+      char force[32];
+      std::snprintf(force, sizeof force, "%.0f N", t.normal_force);
+      fall_reason = "unplanned contact: " + t.link + " pressed by " + t.touching + " with " +
+                    force + " at t " + std::to_string(static_cast<double>(step) * dt) + " s";
+      emit(EventKind::FallDetected, b.active_stance, {}, fall_reason);
     }
     if (b.completed && !done_reported) {
       done_reported = true;
@@ -433,6 +445,7 @@ struct Loop::Impl {
     r.failed = b.failed;
     r.failure = b.failure;
     r.fell = fell;
+    r.fall_reason = fall_reason;
     r.sim_time_s = static_cast<double>(step) * dt;
     r.ticks = tick;
     r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -34,6 +34,9 @@ struct LoopConfig {
   /// t,lz_dot_wholebody,lz_dot_preview,stance,held (held: scene object index, -1 if none).
   std::filesystem::path lz_csv;
   double fall_height_ratio = 0.5;  ///< a fall: the base below this fraction of its initial height
+  /// A fall too: a link without a contact surface pressed by the environment with this much
+  /// normal force, N (tests/closed_loop's kTouchForce).
+  double touch_force = 20.0;
 };
 
 /// The run's figures (the `--report` file, see report.hpp).
@@ -42,6 +45,7 @@ struct RunResult {
   bool fell = false;
   bool failed = false;  ///< the brain gave up
   std::string failure;
+  std::string fall_reason;  ///< why the run counts as fallen ("" if it did not)
   double sim_time_s = 0.0;  ///< since the last reset
   std::uint64_t ticks = 0;  ///< physics steps since start
   double wall_s = 0.0;

@@ -8,6 +8,7 @@ namespace corniche::core {
 nlohmann::json report_json(const RunResult& r, const nlohmann::json& extra) {
   nlohmann::json j{{"completed", r.completed},
                    {"fell", r.fell},
+                   {"fall_reason", r.fall_reason},
                    {"sim_time_s", r.sim_time_s},
                    {"com_rms_m", r.com_rms_m},
                    {"friction_violation_ratio", r.friction_violation_ratio},

@@ -19,6 +19,14 @@
 namespace corniche::core {
 
 /// What the plant measures after a step (sized once by the plant; filled in place).
+/// A robot link without a contact surface pressed by the terrain or a scene object (issue 6's
+/// fall criterion: only planned links touch the environment).
+struct LinkTouch {
+  std::string link;           ///< the link (model body name)
+  std::string touching;       ///< terrain element or scene object
+  double normal_force = 0.0;  ///< N, summed over the pair's contact points
+};
+
 struct PlantState {
   scene::Pose base;                                        ///< floating base pose
   Eigen::Matrix<double, 6, 1> base_twist;                  ///< world linear, world angular
@@ -37,6 +45,9 @@ struct PlantState {
   /// [force; moment], and whether the surface touches the environment.
   std::vector<Eigen::Matrix<double, 6, 1>> surface_wrench;
   std::vector<bool> surface_in_contact;
+  /// Links without a contact surface pressed by the environment at the last step (plants that
+  /// cannot tell leave it empty).
+  std::vector<LinkTouch> link_touches;
 };
 
 /// Joint targets for the plant's PD loop plus feed-forward torques (n_joints each).

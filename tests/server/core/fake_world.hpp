@@ -53,7 +53,10 @@ inline std::shared_ptr<scene::Scene> make_scene() {
 
 class FakePlant final : public Plant {
  public:
-  explicit FakePlant(const scene::Scene& s) : scene_(s) {
+  /// From sim time `touch_at` on (< 0: never), link l1 is pressed by the floor with
+  /// `touch_force` N (an unplanned contact, for the fall check).
+  explicit FakePlant(const scene::Scene& s, double touch_at = -1.0, double touch_force = 0.0)
+      : scene_(s), touch_at_(touch_at), touch_force_(touch_force) {
     layout_.joint_names = {"j0", "j1", "j2"};
     layout_.link_names = {"base", "l0", "l1", "l2"};
     for (const auto& o : s.objects) layout_.object_names.push_back(o.name);
@@ -90,11 +93,14 @@ class FakePlant final : public Plant {
     for (const auto& o : scene_.objects) out.object_poses.push_back(o.pose);
     out.object_twists.assign(scene_.objects.size(), Eigen::Matrix<double, 6, 1>::Zero());
     out.contacts.resize(2);
-    out.contacts[0] =
-        ContactWrench{"left_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero(), scene::Pose{}};
-    out.contacts[1] =
-        ContactWrench{"right_sole", "floor", Eigen::Vector3d(0, 0, 300), Eigen::Vector3d::Zero(), scene::Pose{}};
+    out.contacts[0] = ContactWrench{"left_sole", "floor", Eigen::Vector3d(0, 0, 300),
+                                    Eigen::Vector3d::Zero(), scene::Pose{}};
+    out.contacts[1] = ContactWrench{"right_sole", "floor", Eigen::Vector3d(0, 0, 300),
+                                    Eigen::Vector3d::Zero(), scene::Pose{}};
     out.com = Eigen::Vector3d(0.0, 0.0, 0.75);
+    out.link_touches.clear();
+    if (touch_at_ >= 0.0 && t_ >= touch_at_)
+      out.link_touches.push_back({"l1", "floor", touch_force_});
   }
 
  private:
@@ -103,17 +109,18 @@ class FakePlant final : public Plant {
   Eigen::Vector3d q_, v_, tau_;
   JointTargets target_;
   double t_ = 0.0;
+  double touch_at_, touch_force_;
 };
 
 /// A factory of fake worlds; any scene name loads the fake scene, except "missing".
-inline WorldFactory fake_factory() {
-  return [](const std::filesystem::path& file) {
+inline WorldFactory fake_factory(double touch_at = -1.0, double touch_force = 0.0) {
+  return [touch_at, touch_force](const std::filesystem::path& file) {
     if (file == "missing") throw std::runtime_error("missing: no such scene file");
     World w;
     auto s = make_scene();
     s->name = file.string();
     w.scene = s;
-    w.plant = std::make_unique<FakePlant>(*s);
+    w.plant = std::make_unique<FakePlant>(*s, touch_at, touch_force);
     w.brain = std::make_unique<HoldBrain>(w.scene, w.plant->layout().surface_names);
     return w;
   };

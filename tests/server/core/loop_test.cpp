@@ -46,6 +46,26 @@ std::shared_ptr<const Snapshot> wait_for(Loop& loop, Pred pred) {
   return loop.snapshots().latest();
 }
 
+TEST(Loop, AnUnplannedLinkTouchIsAFall) {
+  // issue 6: only planned links touch the environment; a link without a contact surface pressed
+  // with >= touch_force (20 N) from t = 0.05 s is a fall there, a lighter touch is not
+  LoopConfig cfg;
+  cfg.clock = ClockMode::Fast;
+  cfg.duration_s = 0.1;
+  cfg.until_done = true;
+  Loop hit(cfg, testing::fake_factory(0.05, 35.0), "a");
+  const RunResult r = hit.run();
+  EXPECT_TRUE(r.fell);
+  EXPECT_EQ(r.fall_reason.rfind("unplanned contact: l1 pressed by floor with 35 N at t 0.05", 0),
+            0u)
+      << r.fall_reason;
+  EXPECT_LT(r.ticks, 60u);  // until_done stops at the fall
+  Loop light(cfg, testing::fake_factory(0.05, 15.0), "a");
+  const RunResult l = light.run();
+  EXPECT_FALSE(l.fell) << l.fall_reason;
+  EXPECT_EQ(l.fall_reason, "");
+}
+
 TEST(Loop, SteppedClockAdvancesExactlyTheRequestedSteps) {
   LoopConfig cfg;
   cfg.clock = ClockMode::Stepped;
