@@ -18,8 +18,9 @@ scene::Pose to_pose(const Eigen::Isometry3d& X) {
 }  // namespace
 
 BulletPlant::BulletPlant(const model::RobotDescription& robot, const scene::Scene& scene,
-                         const sim::WorldOptions& options)
-    : robot_(robot), world_(robot, scene, options), data_(robot.model) {
+                         const sim::WorldOptions& options, sim::JointMode mode)
+    : robot_(robot), world_(robot, scene, options), mode_(mode), data_(robot.model) {
+  world_.set_mode(mode_);
   const model::Model& m = robot.model;
   layout_.robot_description = robot.yaml_path;
   layout_.urdf = robot.urdf_path;
@@ -36,6 +37,10 @@ BulletPlant::BulletPlant(const model::RobotDescription& robot, const scene::Scen
 }
 
 void BulletPlant::command(const JointTargets& t) {
+  if (mode_ == sim::JointMode::Torque) {
+    world_.set_torques(t.tau);
+    return;
+  }
   world_.set_position_targets(t.q, t.v);
   world_.set_feedforward(t.tau);
 }

@@ -16,12 +16,18 @@ class BulletPlant final : public Plant {
  public:
   /// A Bullet world for `robot` in `scene` (both must outlive the plant); throws what
   /// sim::World throws.
+  /// `mode`: PositionPd takes the targets' q, v and feed-forward torques; Torque applies their
+  /// torques alone (no joint PD).
   BulletPlant(const model::RobotDescription& robot, const scene::Scene& scene,
-              const sim::WorldOptions& options = {});
+              const sim::WorldOptions& options = {},
+              sim::JointMode mode = sim::JointMode::PositionPd);
 
   const RobotLayout& layout() const override { return layout_; }
   double dt() const override { return world_.options().dt; }
-  void reset() override { world_.reset(); }
+  void reset() override {
+    world_.reset();
+    world_.set_mode(mode_);
+  }
   void command(const JointTargets& t) override;
   void step() override { world_.step(); }
   void measure(PlantState& out) const override;
@@ -29,6 +35,7 @@ class BulletPlant final : public Plant {
  private:
   const model::RobotDescription& robot_;
   sim::World world_;
+  sim::JointMode mode_;
   RobotLayout layout_;
   mutable model::Data data_;
   mutable std::vector<sim::LinkTouch> touches_;  ///< reused by measure()

@@ -35,6 +35,18 @@ ResolvedController resolve_controller_config(const ControllerSources& sources,
     wholebody::check_controller_config(r.config, "--wbc-period");
     r.layers.push_back("--wbc-period " + std::to_string(*sources.wbc_period_steps));
   }
+  if (sources.torque_mode) {
+    // no PD loop to follow an integrated joint state: the QP's torques must be fresh each step
+    if (r.config.wbc_period_steps != 1)
+      r.overridden.push_back("wbc_period_steps: " + std::to_string(r.config.wbc_period_steps) +
+                             " -> 1");
+    if (r.config.internal_joint_state)
+      r.overridden.push_back("internal_joint_state: true -> false");
+    r.config.wbc_period_steps = 1;
+    r.config.internal_joint_state = false;
+    wholebody::check_controller_config(r.config, "--joint-mode torque");
+    r.layers.push_back("--joint-mode torque");
+  }
   return r;
 }
 

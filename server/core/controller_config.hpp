@@ -18,6 +18,9 @@ namespace corniche::core {
 struct ControllerSources {
   std::filesystem::path file;           ///< --controller FILE.yaml
   std::optional<int> wbc_period_steps;  ///< --wbc-period N
+  /// --joint-mode torque: the QP at every physics step on the measured state
+  /// (wbc_period_steps 1, internal_joint_state false), over every other layer.
+  bool torque_mode = false;
   /// A journal's recorded configuration (write_controller_config text): replaces the defaults,
   /// the robot's section and the file, so that a replay runs the controller it recorded.
   std::string journal_text;
@@ -28,6 +31,7 @@ struct ControllerSources {
 struct ResolvedController {
   wholebody::ControllerConfig config;
   std::vector<std::string> layers;
+  std::vector<std::string> overridden;  ///< values the torque mode replaced ("key: from -> to")
 };
 
 /// `defaults` with the robot description's `controller:` section (when `robot_file` has one),

@@ -86,6 +86,13 @@ int main(int argc, char** argv) {
                  "optional; assets/controller/README.md). Precedence: defaults < the robot "
                  "description's controller: section < FILE < --wbc-period")
       ->capture_default_str();
+  std::string joint_mode = "pd";
+  app.add_option("--joint-mode", joint_mode,
+                 "pd: joint position commands to the robot's PD loop (the paper's); torque: the "
+                 "QP's torques applied alone (forces wbc_period_steps 1, internal_joint_state "
+                 "false)")
+      ->check(CLI::IsMember({"pd", "torque"}))
+      ->capture_default_str();
   bool print_controller_config = false;
   app.add_flag("--print-controller-config", print_controller_config,
                "print the whole-body configuration this run would use (defaults, robot section, "
@@ -172,6 +179,10 @@ int main(int argc, char** argv) {
       spec.controller_sources.file = controller;
     }
     if (app.count("--wbc-period")) spec.controller_sources.wbc_period_steps = wbc_period;
+    if (joint_mode == "torque") {
+      spec.joint_mode = sim::JointMode::Torque;
+      spec.controller_sources.torque_mode = true;
+    }
     if (replayed && !replayed->header.controller.empty()) {
       // the recorded configuration is the one that produced the journal's ticks
       if (!spec.controller_sources.file.empty() || app.count("--wbc-period"))
@@ -192,7 +203,10 @@ int main(int argc, char** argv) {
       std::cout << "\n" << wholebody::write_controller_config(resolved.config);
       return 0;
     }
+    for (const std::string& o : resolved.overridden)
+      spdlog::warn("--joint-mode torque: {} (the QP must run on the measured state every step)", o);
     nlohmann::json report_extra{
+        {"joint_mode", joint_mode},
         {"brain", spec.brain == core::BrainKind::Hold ? "hold" : "wholebody"}};
     if (spec.brain == core::BrainKind::Wholebody) {
       cfg.controller_text = wholebody::write_controller_config(resolved.config);

@@ -46,7 +46,7 @@ WorldFactory make_world_factory(WorldSpec spec) {
     World w;
     w.resources = robot;
     w.scene = scene;
-    w.plant = std::make_unique<BulletPlant>(*robot, *scene, spec.sim);
+    w.plant = std::make_unique<BulletPlant>(*robot, *scene, spec.sim, spec.joint_mode);
     if (spec.brain == BrainKind::Wholebody) {
       // defaults < the robot's controller: section < --controller FILE < flags
       const ResolvedController c =

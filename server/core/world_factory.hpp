@@ -23,6 +23,9 @@ struct WorldSpec {
   BrainKind brain = BrainKind::Wholebody;
   std::filesystem::path assets_dir;  ///< where `scenes/<name>.yaml` are looked up
   sim::WorldOptions sim;
+  /// PositionPd (the paper's: position commands to the robot's PD loop) or Torque (the QP's
+  /// torques applied alone; needs controller_sources.torque_mode).
+  sim::JointMode joint_mode = sim::JointMode::PositionPd;
   /// The whole-body brain's defaults; each world applies its robot's `controller:` section and
   /// then `controller_sources` over them (resolve_controller_config).
   wholebody::ControllerConfig controller;

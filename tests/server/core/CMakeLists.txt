@@ -61,6 +61,21 @@ if(TARGET corniche-server)
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
 
+# The flat walk in torque mode (--joint-mode torque: Bullet applies the QP's torques, no joint
+# PD; the QP runs every step on the measured state, whatever the configuration says).
+if(TARGET corniche-server)
+  add_test(NAME server_core_until_done_flat_torque
+    COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
+            -DSCENE=assets/scenes/flat.yaml -DEXTRA_ARGS=--joint-mode$<SEMICOLON>torque
+            -DEXPECT_WBC_PERIOD=1 -DEXPECT_JOINT_MODE=torque
+            -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/flat_torque_report.json
+            -DDOMAIN=82 -DWORKDIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
+  set_tests_properties(server_core_until_done_flat_torque PROPERTIES
+    LABELS "server;closed_loop" TIMEOUT 300
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
+endif()
+
 # The same on the paper's corniche (Fig. 3): left hand on the plank while the feet cross the
 # 0.15 m ridge, then off the other end.
 if(TARGET corniche-server)

@@ -84,6 +84,19 @@ TEST(ServerControllerConfig, ErrorsNameTheLayer) {
   }
 }
 
+TEST(ServerControllerConfig, TorqueModeOverridesTheRateAndTheJointState) {
+  const fs::path file = write_file("period4.yaml", "wbc_period_steps: 4\n");
+  cc::ControllerSources s;
+  s.file = file;
+  s.torque_mode = true;
+  const cc::ResolvedController r = cc::resolve_controller_config(s, "");
+  EXPECT_EQ(r.config.wbc_period_steps, 1);
+  EXPECT_FALSE(r.config.internal_joint_state);
+  EXPECT_EQ(r.layers.back(), "--joint-mode torque");
+  ASSERT_EQ(r.overridden.size(), 2u);
+  EXPECT_EQ(r.overridden[0], "wbc_period_steps: 4 -> 1");
+}
+
 TEST(ServerControllerConfig, JournalTextReplacesTheLowerLayers) {
   cw::ControllerConfig recorded;
   recorded.wbc_period_steps = 5;

@@ -2,7 +2,7 @@
 # DDS domain and instance) and checks its exit status and the acceptance fields of the report.
 # Usage: cmake -DSERVER=.. -DSCENE=.. -DREPORT=.. -DDOMAIN=.. -DWORKDIR=.. [-DLZ_CSV=..]
 #        [-DROBOT=FILE.yaml] [-DCONTROLLER=FILE.yaml] [-DEXTRA_ARGS=--wbc-period;5]
-#        [-DEXPECT_WBC_PERIOD=N] [-DEXPECT_ELIMINATE_TORQUES=true|false]
+#        [-DEXPECT_WBC_PERIOD=N] [-DEXPECT_ELIMINATE_TORQUES=true|false] [-DEXPECT_JOINT_MODE=..]
 #        -P until_done_report.cmake
 # ROBOT and CONTROLLER are passed as --robot and --controller, EXTRA_ARGS as they are (a CMake
 # list). EXPECT_WBC_PERIOD checks the report's controller.wbc_period_steps and that the QP ran
@@ -81,6 +81,12 @@ if(DEFINED EXPECT_WBC_PERIOD)
   if(NOT cycles EQUAL want_cycles)
     string(APPEND failures
       "wbc_cycles is ${cycles} for ${ticks} ticks, expected ${want_cycles} (one QP every ${EXPECT_WBC_PERIOD} steps)\n")
+  endif()
+endif()
+if(DEFINED EXPECT_JOINT_MODE)
+  string(JSON mode GET "${json}" joint_mode)
+  if(NOT mode STREQUAL EXPECT_JOINT_MODE)
+    string(APPEND failures "joint_mode is ${mode}, expected ${EXPECT_JOINT_MODE}\n")
   endif()
 endif()
 if(DEFINED EXPECT_ELIMINATE_TORQUES)
