@@ -32,6 +32,7 @@ void expect_same(const cw::ControllerConfig& a, const cw::ControllerConfig& b) {
   EXPECT_EQ(w.momentum_xy, v.momentum_xy);
   EXPECT_EQ(w.lz_dot, v.lz_dot);
   EXPECT_EQ(w.posture, v.posture);
+  EXPECT_EQ(w.base_orientation, v.base_orientation);
   EXPECT_EQ(w.target_position, v.target_position);
   EXPECT_EQ(w.target_orientation, v.target_orientation);
   EXPECT_EQ(w.wrist_force, v.wrist_force);
@@ -46,6 +47,8 @@ void expect_same(const cw::ControllerConfig& a, const cw::ControllerConfig& b) {
   EXPECT_EQ(g.momentum_from_plan, h.momentum_from_plan);
   EXPECT_EQ(g.posture_kp, h.posture_kp);
   EXPECT_EQ(g.posture_kd, h.posture_kd);
+  EXPECT_EQ(g.base_kp, h.base_kp);
+  EXPECT_EQ(g.base_kd, h.base_kd);
   EXPECT_EQ(g.target_kp, h.target_kp);
   EXPECT_EQ(g.target_kd, h.target_kd);
   EXPECT_EQ(g.contact_kd, h.contact_kd);
@@ -117,6 +120,7 @@ weights:
   momentum_xy: 1.25
   lz_dot: 0.75
   posture: 2.5
+  base_orientation: 3.25
   target_position: 22.5
   target_orientation: 151.5
   wrist_force: 0.0025
@@ -132,6 +136,8 @@ gains:
       flip(d0.gains.momentum_from_plan) + R"(
   posture_kp: 1.0
   posture_kd: 2.0
+  base_kp: 26.5
+  base_kd: 11.5
   target_kp: 401.5
   target_kd: 41.5
   contact_kd: 18.5
@@ -166,6 +172,7 @@ machine:
   want.weights.momentum_xy = 1.25;
   want.weights.lz_dot = 0.75;
   want.weights.posture = 2.5;
+  want.weights.base_orientation = 3.25;
   want.weights.target_position = 22.5;
   want.weights.target_orientation = 151.5;
   want.weights.wrist_force = 0.0025;
@@ -179,6 +186,8 @@ machine:
   want.gains.momentum_from_plan = !d0.gains.momentum_from_plan;
   want.gains.posture_kp = 1.0;
   want.gains.posture_kd = 2.0;
+  want.gains.base_kp = 26.5;
+  want.gains.base_kd = 11.5;
   want.gains.target_kp = 401.5;
   want.gains.target_kd = 41.5;
   want.gains.contact_kd = 18.5;
