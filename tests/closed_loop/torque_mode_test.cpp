@@ -2,7 +2,7 @@
 // (eq. (18)'s τ) directly, with no joint PD, and the QP is linearised at the measured state.
 // The position-PD mode of the paper is the default everywhere else; this checks that the
 // controller's torque output alone balances and walks the robot (flat: 10.6 s, CoM RMS
-// 1.3 mm, no friction violation, against 1.5 mm in position-PD mode).
+// 1.5 mm, no friction violation; corniche: 74.1 s, 0.6 mm, 0.01 %).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -48,6 +48,7 @@ cl::RunResult run_torque_mode(const cs::Scene& scene, double max_time) {
     world.step();
     const auto& s = c.snapshot();
     cl::check_fall(world, robot, s, r);
+    cl::check_link_touches(world, robot, r);
     cl::account_step(world, robot, s, r);
     if (s.status == cw::Status::Completed) {
       r.completed = true;
@@ -80,7 +81,6 @@ TEST_P(ClosedLoopTorqueMode, CompletesTheScene) {
   EXPECT_LE(r.friction_ratio(), 0.01);
 }
 
-// Only flat: in torque mode the corniche stops at 72.0 s of 74.1 and the carry at 4.8 s (while
-// reaching for the box) on an infeasible QP (a torque bound against the active joint-limit and
-// contact rows, at the measured state), so the position-PD mode stays the acceptance mode.
-INSTANTIATE_TEST_SUITE_P(Scenes, ClosedLoopTorqueMode, ::testing::Values("flat"));
+// Not carry: in torque mode the left fingers press the box (25.6 N at 2.6 s, a link without a
+// contact surface: "only planned links touch") while the palm reaches for it.
+INSTANTIATE_TEST_SUITE_P(Scenes, ClosedLoopTorqueMode, ::testing::Values("flat", "corniche"));
