@@ -105,10 +105,12 @@ RobotDescription loadRobotDescription(const std::string& yaml_path,
     throw RobotDescriptionError(abs + ": " + e.what());
   }
   if (!root.IsMap()) throw RobotDescriptionError(abs + ": expected a map at the top level");
-  r.onlyKeys(
-      root, "",
-      {"name", "urdf", "package_dirs", "frames", "locked_joints", "contacts", "end_effectors",
-       "half_sitting", "gains", "torque_limits", "velocity_limits", "rotor_inertia", "collisions"});
+  // `controller:` holds robot-specific controller settings; control/wholebody/config_file reads
+  // and validates it (load_controller_section), the model ignores it.
+  r.onlyKeys(root, "",
+             {"name", "urdf", "package_dirs", "frames", "locked_joints", "contacts",
+              "end_effectors", "half_sitting", "gains", "torque_limits", "velocity_limits",
+              "rotor_inertia", "collisions", "controller"});
   const fs::path base = fs::path(abs).parent_path();
 
   RobotDescription d;

@@ -159,20 +159,38 @@ TEST(Mistral, RotorInertiaCanBeLeftOut) {
 }
 
 // Writes a copy of mistral.yaml with one line replaced, next to the original (so that the
-// relative URDF path still resolves), and expects an error naming `key`.
-void expectKeyError(const std::string& from, const std::string& to, const std::string& key) {
+// relative URDF path still resolves), and returns its path.
+fs::path writeVariant(const std::string& from, const std::string& to) {
   std::ifstream in(mistralYaml());
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
   const auto pos = text.find(from);
-  ASSERT_NE(pos, std::string::npos) << from;
-  text.replace(pos, from.size(), to);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
   const fs::path p = fs::temp_directory_path() / "corniche_bad_robot" / "bad.yaml";
   fs::create_directories(p.parent_path());
   fs::copy_file(fs::path(mistralYaml()).parent_path() / "mistral.urdf",
                 p.parent_path() / "mistral.urdf", fs::copy_options::overwrite_existing);
   std::ofstream(p) << text;
+  return p;
+}
+
+// The robot's `controller:` section belongs to the controller's reader (config_file): the
+// description loads with it and the model is the same as without it.
+TEST(RobotDescription, AcceptsAControllerSection) {
+  const fs::path p =
+      writeVariant("name: mistral", "name: mistral\ncontroller:\n  weights: {posture: 0.5}");
+  const RobotDescription with = loadRobotDescription(p.string());
+  const RobotDescription without = loadRobotDescription(mistralYaml());
+  EXPECT_EQ(with.model.nq, without.model.nq);
+  EXPECT_EQ(with.model.total_mass, without.model.total_mass);
+  EXPECT_EQ(with.contacts.size(), without.contacts.size());
+}
+
+// A copy of mistral.yaml with one line replaced must fail with an error naming `key`.
+void expectKeyError(const std::string& from, const std::string& to, const std::string& key) {
+  const fs::path p = writeVariant(from, to);
   try {
     loadRobotDescription(p.string());
     FAIL() << "expected an error naming " << key;

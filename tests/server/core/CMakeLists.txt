@@ -36,15 +36,16 @@ if(TARGET corniche-server)
     ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General>")
 endif()
 
-# The flat walk with a controller file (assets/controller/fast.yaml: the QP at 200 Hz, torques
-# eliminated) and --wbc-period 2 over it: the report records the configuration the layers gave
-# (the flag's period, the file's formulation) and the QP ran once every 2 steps.
+# The flat walk with a controller file (assets/controller/eq18_1khz.yaml: eq. (18) with torque
+# variables at 1 kHz, not the defaults) and --wbc-period 2 over it: the report records the
+# configuration the layers gave (the flag's period, the file's formulation) and the QP ran once
+# every 2 steps.
 if(TARGET corniche-server)
   add_test(NAME server_core_until_done_flat_controller_file
     COMMAND ${CMAKE_COMMAND} -DSERVER=$<TARGET_FILE:corniche-server>
-            -DSCENE=assets/scenes/flat.yaml -DCONTROLLER=assets/controller/fast.yaml
+            -DSCENE=assets/scenes/flat.yaml -DCONTROLLER=assets/controller/eq18_1khz.yaml
             -DEXTRA_ARGS=--wbc-period$<SEMICOLON>2
-            -DEXPECT_WBC_PERIOD=2 -DEXPECT_ELIMINATE_TORQUES=true
+            -DEXPECT_WBC_PERIOD=2 -DEXPECT_ELIMINATE_TORQUES=false
             -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/flat_controller_file_report.json
             -DDOMAIN=80 -DWORKDIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/until_done_report.cmake)
