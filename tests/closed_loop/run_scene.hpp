@@ -132,6 +132,13 @@ inline double com_rms(const RunResult& r) {
   return r.com_samples > 0 ? std::sqrt(r.com_sq / static_cast<double>(r.com_samples)) : 0.0;
 }
 
+/// Our robot, Mistral (assets/robots/mistral.yaml), loaded once.
+inline const model::RobotDescription& mistral() {
+  static const model::RobotDescription r =
+      model::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml");
+  return r;
+}
+
 inline void measure(const sim::World& w, const model::RobotDescription& robot,
                     wholebody::MeasuredState& m) {
   m.q = w.q();
@@ -150,22 +157,29 @@ inline void measure(const sim::World& w, const model::RobotDescription& robot,
   (void)robot;
 }
 
-/// One closed-loop physics step from the state in `m`: the controller's update, its position,
-/// velocity and feed-forward commands to the simulator, then the simulator's step. Returns the
-/// command sent.
+/// One closed-loop physics step from the state in `m`: the controller's update, its commands to
+/// the simulator (position, velocity and feed-forward in PositionPd mode; the QP's torques alone
+/// in Torque mode), then the simulator's step. Returns the command sent.
 inline const wholebody::JointCommand& control_step(sim::World& world, wholebody::Controller& c,
                                                    const wholebody::MeasuredState& m) {
   const auto& cmd = c.update(m, world.time());
-  world.set_position_targets(cmd.q_target, cmd.v_target);
-  world.set_feedforward(cmd.tau);
+  if (world.mode() == sim::JointMode::Torque) {
+    world.set_torques(cmd.tau);
+  } else {
+    world.set_position_targets(cmd.q_target, cmd.v_target);
+    world.set_feedforward(cmd.tau);
+  }
   world.step();
   return cmd;
 }
 
-/// Runs until the controller completes or fails, or `max_time` s of simulated time.
+/// Runs until the controller completes or fails, or `max_time` s of simulated time, with the
+/// simulator's joints in `mode`.
 inline RunResult run(const model::RobotDescription& robot, const scene::Scene& scene,
-                     const wholebody::ControllerConfig& config, double max_time) {
+                     const wholebody::ControllerConfig& config, double max_time,
+                     sim::JointMode mode = sim::JointMode::PositionPd) {
   sim::World world(robot, scene);
+  world.set_mode(mode);
   wholebody::Controller c(robot.model, robot, scene, config);
   auto m = wholebody::MeasuredState::zeros(robot.model, robot, scene);
   measure(world, robot, m);

@@ -11,11 +11,7 @@ namespace cl = corniche::closed_loop;
 
 namespace {
 
-const cm::RobotDescription& mistral() {
-  static const cm::RobotDescription r =
-      cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/assets/robots/mistral.yaml");
-  return r;
-}
+using cl::mistral;
 
 cs::Scene scene_from(const std::string& stances) {
   const std::string text =
