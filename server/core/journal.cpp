@@ -13,6 +13,7 @@ JournalWriter::JournalWriter(const std::filesystem::path& file, const JournalHea
   nlohmann::json h{
       {"corniche_journal", 1}, {"robot", header.robot}, {"scene", header.scene}, {"dt", header.dt}};
   if (!header.controller.empty()) h["controller"] = header.controller;
+  h["joint_mode"] = header.joint_mode;
   out_ << h.dump() << '\n' << std::flush;
 }
 
@@ -50,6 +51,11 @@ Journal read_journal(const std::filesystem::path& file) {
         j.header.scene = v.value("scene", "");
         j.header.dt = v.value("dt", 0.001);
         j.header.controller = v.value("controller", "");
+        j.header.joint_mode = v.value("joint_mode", "pd");
+        if (j.header.joint_mode != "pd" && j.header.joint_mode != "torque") {
+          throw std::runtime_error("joint_mode: '" + j.header.joint_mode +
+                                   "' is neither pd nor torque");
+        }
       } else if (v.contains("end_tick")) {
         j.end_tick = v["end_tick"].get<std::uint64_t>();
         j.state_hash = v.value("state_hash", "");

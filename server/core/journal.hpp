@@ -1,7 +1,8 @@
 // The journal: every applied command with the tick it took effect at, so that `--replay`
 // re-applies them at the same ticks and reproduces the run bit for bit.
 //
-// Format: JSON lines. Line 1 is the header {"corniche_journal": 1, "robot", "scene", "dt"} and,
+// Format: JSON lines. Line 1 is the header {"corniche_journal": 1, "robot", "scene", "dt",
+// "joint_mode"} and,
 // when the run had one, "controller" (the whole-body configuration as a controller file);
 // then one {"tick": T, "command": {...}} per applied command (command_json.hpp), in order;
 // the last line {"end_tick": T, "state_hash": "<16 hex>"} is written at a clean exit.
@@ -27,6 +28,8 @@ struct JournalHeader {
   /// The whole-body controller's configuration (write_controller_config text); "" when the run
   /// recorded none (a journal of an older server, or the hold brain).
   std::string controller;
+  /// How Bullet drives the joints (--joint-mode): "pd" or "torque"; "pd" for older journals.
+  std::string joint_mode = "pd";
 };
 
 /// One applied command.

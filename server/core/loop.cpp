@@ -117,8 +117,8 @@ struct Loop::Impl {
     }
     if (!config.journal.empty()) {
       journal = std::make_unique<JournalWriter>(
-          config.journal,
-          JournalHeader{config.robot_file, scene_file.string(), dt, config.controller_text});
+          config.journal, JournalHeader{config.robot_file, scene_file.string(), dt,
+                                        config.controller_text, config.joint_mode});
     }
   }
 

@@ -30,6 +30,7 @@ struct LoopConfig {
   std::filesystem::path journal;          ///< empty: no journal
   std::string robot_file;                 ///< named in the journal header
   std::string controller_text;            ///< the journal header's "controller" ("" = none)
+  std::string joint_mode = "pd";          ///< the journal header's "joint_mode" (--joint-mode)
   /// Non-empty: one CSV row per step while the brain has a plan and L̇z values (Fig. 5):
   /// t,lz_dot_wholebody,lz_dot_preview,stance,held (held: scene object index, -1 if none).
   std::filesystem::path lz_csv;

@@ -158,6 +158,11 @@ int main(int argc, char** argv) {
       }
       scene = replayed->header.scene;
       if (!replayed->header.robot.empty()) robot = replayed->header.robot;
+      // the joints must be driven as they were when the journal's ticks were recorded
+      if (app.count("--joint-mode") && joint_mode != replayed->header.joint_mode)
+        throw std::runtime_error(replay + ": the journal was recorded with --joint-mode " +
+                                 replayed->header.joint_mode + ", not " + joint_mode);
+      joint_mode = replayed->header.joint_mode;
       cfg.end_tick = *replayed->end_tick;
       cfg.until_done = false;
       cfg.duration_s = 0.0;
@@ -167,6 +172,7 @@ int main(int argc, char** argv) {
       }
     }
     cfg.robot_file = robot;
+    cfg.joint_mode = joint_mode;
 
     core::WorldSpec spec;
     spec.robot = robot;

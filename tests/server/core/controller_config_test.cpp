@@ -120,6 +120,34 @@ TEST(ServerControllerConfig, JournalTextReplacesTheLowerLayers) {
   EXPECT_EQ(cc::read_journal(j).header.controller, s.journal_text);
 }
 
+// --joint-mode is part of what a replay must match: written, read back, "pd" when a journal of an
+// older server has none, and an unknown value is an error naming the line and the key.
+TEST(ServerControllerConfig, JournalHeaderKeepsTheJointMode) {
+  const fs::path j = fs::temp_directory_path() / "corniche_joint_mode_test.journal";
+  cc::JournalHeader h{"robot.yaml", "scene.yaml", 0.001, ""};
+  h.joint_mode = "torque";
+  {
+    cc::JournalWriter w(j, h);
+    w.finish(3, "0123456789abcdef");
+  }
+  EXPECT_EQ(cc::read_journal(j).header.joint_mode, "torque");
+
+  const auto write_header = [&](const std::string& line) {
+    std::ofstream(j, std::ios::trunc) << line << "\n{\"end_tick\": 3, \"state_hash\": \"00\"}\n";
+  };
+  write_header(R"({"corniche_journal": 1, "robot": "r", "scene": "s", "dt": 0.001})");
+  EXPECT_EQ(cc::read_journal(j).header.joint_mode, "pd");
+  write_header(R"({"corniche_journal": 1, "scene": "s", "joint_mode": "velocity"})");
+  try {
+    cc::read_journal(j);
+    ADD_FAILURE() << "joint_mode 'velocity' was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":1: joint_mode: 'velocity' is neither pd nor torque"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ServerControllerConfig, ReportCarriesTheConfiguration) {
   cw::ControllerConfig c;
   c.wbc_period_steps = 5;

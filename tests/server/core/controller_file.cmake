@@ -2,7 +2,8 @@
 # the printed configuration, read back with --controller, prints the same; a bad file, a missing
 # file or a flag that breaks the file's configuration exits 2 with file, key and reason; a journal
 # of a run with a controller file replays to the same final state without the file (the journal
-# records the configuration), and that state differs from the defaults' (so the check is real).
+# records the configuration), and that state differs from the defaults' (so the check is real);
+# a torque-mode journal replays in torque mode.
 # Usage: cmake -DSERVER=.. -DDOMAIN=.. -DWORKDIR=.. -DOUT=<scratch dir> -P controller_file.cmake
 foreach(v SERVER DOMAIN WORKDIR OUT)
   if(NOT DEFINED ${v})
@@ -91,6 +92,24 @@ if(NOT rep_rc EQUAL 0 OR at EQUAL -1)
 endif()
 expect_error(replay_flag "records its controller configuration" --replay "${journal}"
              --wbc-period 1 ${net})
+
+# 4. the journal records --joint-mode: a torque-mode run replays in torque mode without the flag
+# (its hash differs from the PD run of the same length, so the replay did not fall back to PD),
+# and a replay asked for the other mode is refused
+set(tq_journal "${OUT}/torque.journal")
+file(REMOVE "${tq_journal}")
+run(tq --joint-mode torque --scene flat --clock fast --duration 0.5 --journal "${tq_journal}" ${net})
+run(tq_rep --replay "${tq_journal}" ${net})
+string(REGEX MATCH "hash ([0-9a-f]+)" m "${tq_err}${tq_out}")
+set(tq_hash "${CMAKE_MATCH_1}")
+string(FIND "${tq_rep_out}" "replay reproduced the run: ${tq_hash}" at)
+if(NOT tq_rc EQUAL 0 OR tq_hash STREQUAL "" OR tq_hash STREQUAL def_hash OR NOT tq_rep_rc EQUAL 0
+   OR at EQUAL -1)
+  string(APPEND failures "torque journal: run exit ${tq_rc} hash '${tq_hash}' (PD '${def_hash}'), "
+         "replay exit ${tq_rep_rc}:\n${tq_rep_out}\n${tq_rep_err}\n")
+endif()
+expect_error(replay_joint_mode "was recorded with --joint-mode torque, not pd"
+             --replay "${tq_journal}" --joint-mode pd ${net})
 
 if(failures)
   message(FATAL_ERROR "${failures}")
