@@ -181,18 +181,19 @@ def corniche(robot=MISTRAL, feet_x=0.02, feet_y=0.09, walk_duration=None, plank_
 # ---------------------------------------------------------------- carry
 def carry(robot=MISTRAL, feet_x=0.02, feet_y=0.09, box_x=0.34, box_z=0.825, step_height=0.1,
           duration_scale=1.0, name="carry", base=(0, 0), generated_by=GENERATED_BY,
-          pedestal_width=0.2):
+          pedestal_width=0.2, side=0.42):
     """The carry scene's text. Defaults are Mistral's: feet_x/feet_y as in corniche(), box_x and
     box_z the box centre on the pedestal (the pedestal's top follows), step_height the stair
     step's, duration_scale multiplies every transition's duration, pedestal_width the pedestal's
     y size (0.2 under the 0.3 m box: at 0.28 Mistral's right thigh, beside its face with the
-    weight on the right foot of the first course step, hit it with 1254 N at 15.9 s)."""
+    weight on the right foot of the first course step, hit it with 1254 N at 15.9 s), side the
+    course's centre line y (see below)."""
     deg = math.pi / 180
     # the course's centre line y: the robot side-steps this far left after the lift. At 0.36 the
     # right thigh (0.06 m cylinder, its hip 0.09 m inboard of the sole) came within 0.1 m of
     # the box's centre line with the weight on the right foot beside the pedestal (knee forward
-    # in its x range), and hit it (a 0.2 m wide pedestal too, at 16.2 s)
-    side = 0.42
+    # in its x range), and hit it (a 0.2 m wide pedestal too, at 16.2 s). JVRC-1 keeps 0.36
+    # (tests/closed_loop/data/generate_jvrc1_carry.py: its 0.21 m side steps fell in the first one)
     step = (1.0, 1.8, step_height)  # x range and height of the stair step
     slope_deg, slope_len = 12.0, 1.0
     a = slope_deg * deg

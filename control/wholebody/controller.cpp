@@ -111,6 +111,11 @@ Eigen::Isometry3d carry_frame(const stance::Stance& s, const Eigen::Isometry3d& 
   return F;
 }
 
+// A released foot's place in the posture of the stance without it: this far over its last
+// contact along the normal (m), as a soft target of this weight relative to the contacts'.
+constexpr double kFreeFootClearance = 0.05;
+constexpr double kFreeFootWeight = 0.1;
+
 int count_on(const stance::Stance& s, const std::string& object) {
   int n = 0;
   for (const auto& c : s.contacts) n += c.on_object && c.environment_surface == object ? 1 : 0;
@@ -259,12 +264,38 @@ struct Controller::Impl {
         p.X_world_contact = model::SE3{X.linear(), X.translation()};
         p.friction = c.friction;
         p.supports = !c.on_object;
+        // A carried object hangs on the hands: its weight shared between them, in the posture's
+        // equilibrium and static torques (JVRC-1's arms and support knee feel the 2 kg box).
+        if (on_held && static_cast<int>(i) > grasp)
+          p.load = held->mass * scene.gravity / std::max(1, count_on(st[i], held->name));
         pc.push_back(p);
       }
+      // A foot the previous stance stood on and this one does not (released for a step): placed
+      // kFreeFootClearance over where it was, as the release leaves it and its swing starts.
+      // Left to the joint regularisation alone, JVRC-1's free leg in a carried single support
+      // went 0.54 m forward and 0.22 m up (a counterweight to the box), and during the release
+      // the posture task dragged the unloaded foot along the floor towards it.
+      std::vector<PostureTarget> free_feet;
+      if (i > 0)
+        for (const auto& c : st[i - 1].contacts) {
+          if (c.on_object) continue;
+          bool kept = false;
+          for (const auto& n : st[i].contacts) kept = kept || n.robot_surface == c.robot_surface;
+          int k = -1;
+          for (std::size_t j = 0; j < robot.contacts.size(); ++j)
+            if (robot.contacts[j].name == c.robot_surface) k = static_cast<int>(j);
+          if (kept || k < 0 || !is_foot_surface(k)) continue;
+          PostureTarget t;
+          t.frame = robot.contacts[static_cast<std::size_t>(k)].frame_id;
+          t.X_world_frame =
+              model::SE3{c.pose.linear(), c.position() + kFreeFootClearance * c.normal()};
+          t.weight = kFreeFootWeight;
+          free_feet.push_back(t);
+        }
       PostureSettings ps;
       if (st[i].com_given) ps.com_weight = 10.0;
       const PostureResult r =
-          generate_posture(robot, pc, {}, q, robot.q_half_sitting, ps, st[i].com);
+          generate_posture(robot, pc, free_feet, q, robot.q_half_sitting, ps, st[i].com);
       if (!r.ok)
         throw std::runtime_error(scene.name + ": no statically stable posture for stance " +
                                  std::to_string(i) + ": " + r.message);
@@ -302,6 +333,16 @@ struct Controller::Impl {
       schedule.mass_changes.push_back({seq.times[r.stance], -r.mass, r.position});
     const std::string why = schedule.check();
     if (!why.empty()) throw std::runtime_error(scene.name + ": preview schedule: " + why);
+  }
+
+  /// True if robot.contacts[k] is a sole of the description's feet.
+  bool is_foot_surface(int k) const {
+    const std::string& frame = robot.contacts[static_cast<std::size_t>(k)].frame;
+    for (const char* role : {"left_foot", "right_foot"}) {
+      const auto it = robot.end_effectors.find(role);
+      if (it != robot.end_effectors.end() && it->second == frame) return true;
+    }
+    return false;
   }
 
   int object_index(const std::string& name) const {

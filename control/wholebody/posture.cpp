@@ -7,6 +7,7 @@
 #include "control/model/center_of_mass.hpp"
 #include "control/model/configuration.hpp"
 #include "control/model/jacobian.hpp"
+#include "control/model/rnea.hpp"
 #include "control/qp/solver.hpp"
 #include "control/wholebody/generators.hpp"
 
@@ -61,8 +62,73 @@ struct Problem {
   Eigen::Matrix3d R_base_target;  // upright, the feet's yaw
   Eigen::Vector3d com_target;     // xy used
   double com_weight = 0.0;
-  std::vector<bool> foot;  // per contact: a sole of the description's feet
+  std::vector<bool> foot;    // per contact: a sole of the description's feet
+  std::vector<int> support;  // per contact: its index in G, -1 if it carries no force
+  bool torque_rows = false;  // static torque limits as inequality rows (nj)
+  Eigen::VectorXd lambda;    // the generator coefficients the torque rows are linearised at
 };
+
+// Joint rows of g(q) − Σ_c J_c(q)ᵀ (G_c λ_c + load wrench_c) (nv; the base rows are the
+// equilibrium residual), with the Jacobians at the world origin (spatial, world axes) that the
+// origin wrenches G λ pair with. d's kinematics are recomputed at q.
+void static_tau(const Problem& pb, model::Data& d, const Eigen::VectorXd& q,
+                const Eigen::VectorXd& lambda, Eigen::VectorXd& tau, model::Matrix6Xd& J) {
+  const model::Model& m = pb.robot.model;
+  tau = model::generalizedGravity(m, d, q);
+  model::computeJointJacobians(m, d, q);
+  int off = 0;
+  for (std::size_t c = 0; c < pb.contacts.size(); ++c) {
+    const auto& pc = pb.contacts[c];
+    model::Vector6d w = model::Vector6d::Zero();
+    w.head<3>() = pc.load;
+    w.tail<3>() = pc.X_world_contact.p.cross(pc.load);
+    const int k = pb.support[c];
+    if (k >= 0) {
+      const auto& Gc = pb.G[static_cast<std::size_t>(k)];
+      w.noalias() += Gc * lambda.segment(off, Gc.cols());
+      off += static_cast<int>(Gc.cols());
+    }
+    if (w.isZero(0.0)) continue;
+    const int f = pb.robot.contacts[static_cast<std::size_t>(pc.surface)].frame_id;
+    model::frameJacobian(m, d, f, model::ReferenceFrame::World, J);
+    tau.noalias() -= J.transpose() * w;
+  }
+}
+
+// The torque rows at q: τ(q + Δq, λ) ≈ τ(q, λ̄) + D_q Δq + D_λ (λ − λ̄) within ±ratio τ_max,
+// D_q by forward differences, D_λ = −Jᵀ G exact (τ is affine in λ).
+void torque_rows(const Problem& pb, model::Data& d, const Eigen::VectorXd& q, qp::Problem& p,
+                 model::Matrix6Xd& J) {
+  const model::Model& m = pb.robot.model;
+  const int nv = m.nv, nj = m.nj;
+  Eigen::VectorXd tau0(nv), tau1(nv), qe(m.nq), e = Eigen::VectorXd::Zero(nv);
+  static_tau(pb, d, q, pb.lambda, tau0, J);
+  constexpr double h = 1e-6;
+  for (int k = 0; k < nv; ++k) {
+    e.setZero();
+    e(k) = h;
+    model::integrate(m, q, e, 1.0, qe);
+    static_tau(pb, d, qe, pb.lambda, tau1, J);
+    p.A.col(k) = (tau1.tail(nj) - tau0.tail(nj)) / h;
+  }
+  // D_λ: the torque of each generator alone (τ at λ = e_i minus τ at λ = 0, exact).
+  model::computeJointJacobians(m, d, q);
+  int off = nv;
+  for (std::size_t c = 0; c < pb.contacts.size(); ++c) {
+    const int k = pb.support[c];
+    if (k < 0) continue;
+    const auto& Gc = pb.G[static_cast<std::size_t>(k)];
+    const int f = pb.robot.contacts[static_cast<std::size_t>(pb.contacts[c].surface)].frame_id;
+    model::frameJacobian(m, d, f, model::ReferenceFrame::World, J);
+    p.A.block(0, off, nj, Gc.cols()) = -(J.transpose() * Gc).bottomRows(nj);
+    off += static_cast<int>(Gc.cols());
+  }
+  // Rows in (Δq, λ): τ0 − D_λ λ̄ + D_q Δq + D_λ λ.
+  const Eigen::VectorXd c0 = tau0.tail(nj) - p.A.rightCols(pb.n_lambda) * pb.lambda;
+  const Eigen::VectorXd lim = pb.st.torque_ratio * m.tau_max;
+  p.l = -lim - c0;
+  p.u = lim - c0;
+}
 
 // One sequential-QP iteration at q: fills the QP (contacts soft when `exact` is false, else as
 // equalities), returns the largest contact/target pose error at q.
@@ -113,12 +179,17 @@ double build(const Problem& pb, model::Data& d, const Eigen::VectorXd& q, bool e
     p.A_eq.block(r + 3, 0, 3, nv) = -model::skew(mg) * d.Jcom;
     p.b_eq.segment<3>(r) = -mg;
     p.b_eq.segment<3>(r + 3) = -d.com.cross(mg);
+    for (const auto& pc : pb.contacts) {
+      p.b_eq.segment<3>(r) -= pc.load;
+      p.b_eq.segment<3>(r + 3) -= pc.X_world_contact.p.cross(pc.load);
+    }
   }
   // Free targets (pre-grasp hands) as weighted costs.
   for (const auto& t : pb.targets) {
     const model::SE3& X = d.X_world_frame[static_cast<std::size_t>(t.frame)];
+    // Soft: its error is not in the returned one, which decides convergence and the step size
+    // (a target the contacts and equilibrium keep it from kept the exact phase from converging).
     model::Vector6d e = model::log6(X.inverse() * t.X_world_frame);
-    err = std::max(err, e.norm());
     if (e.norm() > 0.1) e *= 0.1 / e.norm();
     model::frameJacobian(m, d, t.frame, model::ReferenceFrame::Local, J);
     const double w = st.contact_weight * t.weight;
@@ -155,6 +226,7 @@ double build(const Problem& pb, model::Data& d, const Eigen::VectorXd& q, bool e
   }
   p.lb.tail(pb.n_lambda).setZero();
   p.ub.tail(pb.n_lambda).setConstant(std::numeric_limits<double>::infinity());
+  if (pb.torque_rows) torque_rows(pb, d, q, p, J);
   return err;
 }
 
@@ -203,8 +275,8 @@ PostureResult generate_posture(const model::RobotDescription& robot,
   res.q = q_start;
   model::Data d(m);
 
-  Problem pb{robot,      contacts,      targets, q_ref, st, {}, 0, Eigen::Matrix3d::Identity(),
-             com_target, st.com_weight, {}};
+  Problem pb{robot,      contacts,      targets, q_ref, st,    {}, 0, Eigen::Matrix3d::Identity(),
+             com_target, st.com_weight, {},      {},    false, {}};
   double sin_yaw = 0.0, cos_yaw = 0.0;
   Eigen::Vector3d feet_centre = Eigen::Vector3d::Zero(), all_centre = Eigen::Vector3d::Zero();
   int n_feet = 0, n_support = 0;
@@ -215,6 +287,7 @@ PostureResult generate_posture(const model::RobotDescription& robot,
     }
     const auto& s = robot.contacts[static_cast<std::size_t>(c.surface)];
     pb.foot.push_back(is_foot(robot, s));
+    pb.support.push_back(c.supports ? static_cast<int>(pb.G.size()) : -1);
     if (!c.supports) continue;
     pb.G.push_back(world_generators(s, c, st.polygon_shrink));
     pb.n_lambda += static_cast<int>(pb.G.back().cols());
@@ -277,19 +350,23 @@ PostureResult generate_posture(const model::RobotDescription& robot,
   const std::vector<ContactResidual> reach_residuals = res.residuals;
   const double reach_worst = worst;
 
-  // Phase 2: exact (contacts as equalities).
-  {
-    const qp::Dimensions dims{nv + pb.n_lambda, 6 * n_place + n_eq_static, 0};
+  // Phase 2: exact (contacts as equalities); with the static torque rows when needed. Returns
+  // the generator coefficients of the last solve ("" message when every QP solved).
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(pb.n_lambda);
+  auto exact_phase = [&](Eigen::VectorXd& q, std::string& message) {
+    const int n_ineq = pb.torque_rows ? m.nj : 0;
+    const qp::Dimensions dims{nv + pb.n_lambda, 6 * n_place + n_eq_static, n_ineq};
     qp::Problem p(dims);
     qp::Solver solver(dims, qs);
     double alpha = 1.0, prev_err = std::numeric_limits<double>::infinity();
     for (int it = 0; it < st.max_iterations; ++it) {
       ++res.iterations;
-      const double err = build(pb, d, res.q, true, p, J);
+      pb.lambda = lambda;
+      const double err = build(pb, d, q, true, p, J);
       const qp::Result r = solver.solve(p);
       if (r.status != qp::Status::Optimal) {
-        res.message = std::string("posture QP (exact phase) failed at iteration ") +
-                      std::to_string(it) + ": " + qp::to_string(r.status);
+        message = std::string("posture QP (exact phase) failed at iteration ") +
+                  std::to_string(it) + ": " + qp::to_string(r.status);
         break;
       }
       // Full steps can cycle between two linearisations (seen with one support and both hands
@@ -298,9 +375,41 @@ PostureResult generate_posture(const model::RobotDescription& robot,
         alpha = err < 0.9 * prev_err ? std::min(1.0, 2.0 * alpha) : std::max(0.05, 0.5 * alpha);
       prev_err = err;
       dq = solver.x().head(nv);
-      model::integrate(m, res.q, dq, alpha, res.q);
+      lambda = solver.x().tail(pb.n_lambda);
+      model::integrate(m, q, dq, alpha, q);
       if (err < st.tolerance && dq.lpNorm<Eigen::Infinity>() < st.tolerance) break;
     }
+  };
+  // The static torques' share of τ_max at q with the coefficients λ.
+  const bool limited =
+      m.tau_max.size() == m.nj && (m.tau_max.array() > 0.0).all() && m.tau_max.allFinite();
+  auto torque_share = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& lam) {
+    if (!limited) return 0.0;
+    Eigen::VectorXd tau(nv);
+    static_tau(pb, d, q, lam, tau, J);
+    return (tau.tail(m.nj).cwiseAbs().array() / m.tau_max.array()).maxCoeff();
+  };
+  exact_phase(res.q, res.message);
+  res.torque_ratio = torque_share(res.q, lambda);
+  if (res.message.empty() && st.torque_ratio > 0.0 && res.torque_ratio > st.torque_ratio) {
+    // Over the limits: again from there with the torque rows; kept if it converges within them.
+    pb.torque_rows = true;
+    Eigen::VectorXd q = res.q;
+    const Eigen::VectorXd lambda_free = lambda;
+    std::string why;
+    exact_phase(q, why);
+    double w2 = 0.0;
+    std::vector<ContactResidual> r2;
+    residuals(pb, d, q, r2, w2);
+    const double share = torque_share(q, lambda);
+    if (why.empty() && w2 < 1e-5 && share <= st.torque_ratio + 1e-3) {
+      res.q = q;
+      res.torque_ratio = share;
+      res.torque_limited = true;
+    } else {
+      lambda = lambda_free;
+    }
+    pb.torque_rows = false;
   }
   res.worst_contact = residuals(pb, d, res.q, res.residuals, worst);
   res.contact_error = worst;
@@ -331,6 +440,28 @@ PostureResult generate_posture(const model::RobotDescription& robot,
   model::centerOfMass(m, d, res.q);
   res.com = d.com;
   return res;
+}
+
+Eigen::VectorXd static_torques(const model::RobotDescription& robot, const Eigen::VectorXd& q,
+                               const std::vector<PostureContact>& contacts,
+                               const std::vector<Eigen::Matrix<double, 6, 1>>& wrenches) {
+  const model::Model& m = robot.model;
+  model::Data d(m);
+  Eigen::VectorXd tau = model::generalizedGravity(m, d, q);
+  model::computeJointJacobians(m, d, q);
+  model::Matrix6Xd J(6, m.nv);
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const auto& pc = contacts[c];
+    model::Vector6d w = model::Vector6d::Zero();
+    if (c < wrenches.size()) w = wrenches[c];
+    w.head<3>() += pc.load;
+    // At the world origin: the moment about the target point carried over.
+    w.tail<3>() += pc.X_world_contact.p.cross(w.head<3>());
+    const int f = robot.contacts[static_cast<std::size_t>(pc.surface)].frame_id;
+    model::frameJacobian(m, d, f, model::ReferenceFrame::World, J);
+    tau.noalias() -= J.transpose() * w;
+  }
+  return tau.tail(m.nj);
 }
 
 }  // namespace corniche::wholebody

@@ -23,6 +23,9 @@ struct PostureContact {
   model::SE3 X_world_contact;  ///< target pose of the surface frame
   double friction = 0.7;
   bool supports = true;  ///< false: placed but carries no force (e.g. a grasp before lift)
+  /// (3) a known force on the robot at the contact's target point, world axes, N: a held
+  /// object's weight share on a hand (in the equilibrium and the static torques).
+  Eigen::Vector3d load = Eigen::Vector3d::Zero();
 };
 
 /// A frame to place without contact force (pre-grasp hand poses).
@@ -48,6 +51,11 @@ struct PostureSettings {
   /// Used when com_weight is 0: pulls the CoM xy towards the centre of the supporting feet (of
   /// all supporting contacts when no foot supports), for a margin from the support's edges.
   double support_centre_weight = 200.0;
+  /// Static joint torques held within this share of the model's τ_max (the posture's weight,
+  /// loads included, on its contacts). Enforced (linearised, finite differences in q) only when
+  /// the posture found without it exceeds it; ≤ 0: never. JVRC-1 carrying: the support knee
+  /// of a crouched single-support posture needed more than its 100 N·m and buckled.
+  double torque_ratio = 0.85;
   int reach_iterations = 60;      ///< phase 1 (soft contacts) iterations at most
   double reach_tolerance = 0.01;  ///< phase 1 residual (m / rad) above which a contact is
                                   ///< reported unreachable
@@ -71,7 +79,18 @@ struct PostureResult {
   std::vector<ContactResidual> residuals;
   /// When not ok: the contact (index in `contacts`) furthest from its target, else -1.
   int worst_contact = -1;
+  /// max_j |τ_j| / τ_max_j of the static torques at the returned posture with the generator's
+  /// contact forces (0 when the model has no effort limits).
+  double torque_ratio = 0.0;
+  bool torque_limited = false;  ///< the torque rows were needed (and met)
 };
+
+/// Static joint torques (nj) holding `q` (nq) under gravity with the wrench `wrenches[c]` (6:
+/// force; moment about the contact's target point, world axes, on the robot, N and N·m) at each
+/// contact, plus each contact's `load`: τ = g(q) − Σ_c J_c(q)ᵀ w_c (joint rows).
+Eigen::VectorXd static_torques(const model::RobotDescription& robot, const Eigen::VectorXd& q,
+                               const std::vector<PostureContact>& contacts,
+                               const std::vector<Eigen::Matrix<double, 6, 1>>& wrenches);
 
 /// Computes a statically stable posture realising `contacts` (and `targets`), starting from
 /// `q_start` (nq) and regularised towards `q_ref` (nq). `com_target` is used when

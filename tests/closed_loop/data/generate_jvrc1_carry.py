@@ -34,6 +34,12 @@ BOX_WIDTH = 0.3
 # The pedestal's face towards the robot moved back by this (m; its far face stays) to clear the
 # crouched knees: generate.py's pedestal is 0.2 m deep, its front face 0.1 m before the box centre.
 PEDESTAL_SETBACK = 0.08
+# The pedestal's y size and the course's centre line y (generate.py's defaults are Mistral's 0.2
+# and 0.42 since c114196: its right thigh hit a 0.28 m pedestal beside the box). JVRC-1 keeps
+# 0.28 and 0.36: with 0.42 its first carried side step is 0.21 m (0.18 here) and it fell in it
+# (7.2 s against 14.7 s, 13 Dec, with the torque-limited, loaded postures).
+PEDESTAL_WIDTH = 0.28
+COURSE_SIDE = 0.36
 # Mistral's palm frames on the box's +y / -y faces (generate.carry: palm x up, z out of the box).
 LEFT_PALM = [[0, 1, 0], [0, 0, 1], [1, 0, 0]]  # rows of columns([0, 0, 1], [1, 0, 0], [0, 1, 0])
 RIGHT_PALM = [[0, -1, 0], [0, 0, -1], [1, 0, 0]]
@@ -51,18 +57,21 @@ def edit(text, old, new):
 
 
 def carry(palm_pitch=PALM_PITCH, box_x=BOX_X, box_z=BOX_Z, box_width=BOX_WIDTH,
-          pedestal_setback=PEDESTAL_SETBACK, name="jvrc1_carry", **kw):
+          pedestal_setback=PEDESTAL_SETBACK, pedestal_width=PEDESTAL_WIDTH, side=COURSE_SIDE,
+          name="jvrc1_carry", **kw):
     """The carry for JVRC-1; kw goes to generate.carry (duration_scale, step_height, ...)."""
     base = tuple(float(v) for v in BASE.split("[")[1].split("]")[0].split(","))
     t = generate.carry(robot=ROBOT.split(": ")[1], box_x=box_x, box_z=box_z, name=name, base=base,
-                       generated_by="tests/closed_loop/data/generate_jvrc1_carry.py "
-                                    "for JVRC-1.", **kw)
+                       pedestal_width=pedestal_width, side=side,
+                       generated_by="tests/closed_loop/data/generate_jvrc1_carry.py for JVRC-1.",
+                       **kw)
     if pedestal_setback != 0.0:
         h = box_z - 0.125  # the pedestal's top: the box is 0.25 m tall
         t = edit(t, f"name: pedestal, position: [{generate.num(box_x)}, 0, {generate.num(h / 2)}], "
-                    f"size: [0.2, 0.28, {generate.num(h)}]",
+                    f"size: [0.2, {generate.num(pedestal_width)}, {generate.num(h)}]",
                  f"name: pedestal, position: [{generate.num(box_x + pedestal_setback / 2)}, 0, "
-                 f"{generate.num(h / 2)}], size: [{generate.num(0.2 - pedestal_setback)}, 0.28, "
+                 f"{generate.num(h / 2)}], size: [{generate.num(0.2 - pedestal_setback)}, "
+                 f"{generate.num(pedestal_width)}, "
                  f"{generate.num(h)}]")
     if box_width != 0.3:
         t = edit(t, "size: [0.3, 0.3, 0.25]", f"size: [0.3, {generate.num(box_width)}, 0.25]")

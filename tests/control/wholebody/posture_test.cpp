@@ -328,3 +328,102 @@ TEST(Posture, UnreachableHandIsNamedWithItsDistance) {
   EXPECT_LT(r.residuals[0].position, 0.05);
   EXPECT_LT(r.residuals[1].position, 0.05);
 }
+
+// Static torques against virtual work: τ_j = ∂V/∂q_j − f·∂p/∂q_j − n·∂θ/∂q_j by central
+// differences of the CoM (V = −M g·c) and of the contact frames' placement, for a sole wrench
+// with a moment, a hand load and a second wrench.
+TEST(Posture, StaticTorquesMatchVirtualWork) {
+  const auto& robot = mistral();
+  const cm::Model& m = robot.model;
+  cm::Data d(m);
+  Eigen::VectorXd q = robot.q_half_sitting;
+  for (int j = 0; j < m.nj; ++j) q(7 + j) += 0.05 * std::sin(1.3 * j);
+  cm::forwardKinematics(m, d, q);
+  cm::updateFramePlacements(m, d);
+  std::vector<cw::PostureContact> contacts(2);
+  std::vector<cm::Vector6d> w(2);
+  for (int k = 0; k < 2; ++k) {
+    contacts[k].surface = k == 0 ? 1 : 2;
+    contacts[k].X_world_contact =
+        d.X_world_frame[static_cast<std::size_t>(robot.contacts[contacts[k].surface].frame_id)];
+  }
+  w[0] << 12.0, -7.0, 310.0, 2.5, -3.0, 1.2;
+  w[1] << 3.0, 4.0, 20.0, 0.0, 0.5, 0.0;
+  contacts[1].load = Eigen::Vector3d(1.0, 0.0, -9.81);
+  const Eigen::VectorXd tau = cw::static_torques(robot, q, contacts, w);
+  ASSERT_EQ(tau.size(), m.nj);
+  const double h = 1e-6;
+  for (int j = 0; j < m.nj; ++j) {
+    double ref = 0.0;
+    Eigen::VectorXd qp = q, qm = q;
+    qp(7 + j) += h;
+    qm(7 + j) -= h;
+    cm::centerOfMass(m, d, qp);
+    const Eigen::Vector3d cp = d.com;
+    cm::centerOfMass(m, d, qm);
+    const Eigen::Vector3d cmi = d.com;
+    ref -= m.total_mass * m.gravity.dot(cp - cmi) / (2 * h);
+    for (int k = 0; k < 2; ++k) {
+      const int f = robot.contacts[contacts[k].surface].frame_id;
+      cm::forwardKinematics(m, d, qp);
+      cm::updateFramePlacements(m, d);
+      const cm::SE3 Xp = d.X_world_frame[static_cast<std::size_t>(f)];
+      cm::forwardKinematics(m, d, qm);
+      cm::updateFramePlacements(m, d);
+      const cm::SE3 Xm = d.X_world_frame[static_cast<std::size_t>(f)];
+      const Eigen::AngleAxisd dth(Xp.R * Xm.R.transpose());
+      const Eigen::Vector3d force = w[k].head<3>() + contacts[k].load;
+      ref -= force.dot(Xp.p - Xm.p) / (2 * h);
+      ref -= w[k].tail<3>().dot(dth.angle() * dth.axis()) / (2 * h);
+    }
+    EXPECT_NEAR(tau(j), ref, 1e-5 * (1.0 + std::abs(ref))) << robot.model.bodies[j + 1].joint_name;
+  }
+}
+
+// A torque limit below the free posture's: the single-support posture found within it, checked
+// with the sole wrench that static equilibrium alone determines (weight and the hand's load
+// about the sole point, from the posture's CoM) and static_torques.
+TEST(Posture, SingleSupportWithinTorqueLimit) {
+  const auto& robot = mistral();
+  const cm::Model& m = robot.model;
+  cm::Data d(m);
+  cm::forwardKinematics(m, d, robot.q_half_sitting);
+  cm::updateFramePlacements(m, d);
+  std::vector<cw::PostureContact> contacts(2);
+  contacts[0].surface = 1;
+  contacts[0].X_world_contact =
+      d.X_world_frame[static_cast<std::size_t>(robot.contacts[1].frame_id)];
+  // The left palm placed ahead, carrying 1.5 kg (a hand load, no support).
+  contacts[1].surface = 2;
+  contacts[1].supports = false;
+  contacts[1].X_world_contact =
+      d.X_world_frame[static_cast<std::size_t>(robot.contacts[2].frame_id)];
+  contacts[1].X_world_contact.p += Eigen::Vector3d(0.1, -0.05, 0.05);
+  contacts[1].load = 1.5 * m.gravity;
+  auto ratio = [&](const cw::PostureResult& r) {
+    cm::centerOfMass(m, d, r.q);
+    const Eigen::Vector3d p = contacts[0].X_world_contact.p, l = contacts[1].load;
+    const Eigen::Vector3d mg = m.total_mass * m.gravity;
+    cm::Vector6d w;
+    w.head<3>() = -(mg + l);
+    w.tail<3>() = -((d.com - p).cross(mg) + (contacts[1].X_world_contact.p - p).cross(l));
+    const Eigen::VectorXd tau = cw::static_torques(robot, r.q, contacts, {w, cm::Vector6d::Zero()});
+    return (tau.cwiseAbs().array() / m.tau_max.array()).maxCoeff();
+  };
+  cw::PostureSettings free;
+  free.torque_ratio = 0.0;
+  const auto r0 =
+      cw::generate_posture(robot, contacts, {}, robot.q_half_sitting, robot.q_half_sitting, free);
+  ASSERT_TRUE(r0.ok) << r0.message;
+  EXPECT_FALSE(r0.torque_limited);
+  EXPECT_NEAR(ratio(r0), r0.torque_ratio, 0.02);
+  cw::PostureSettings lim;
+  lim.torque_ratio = 0.8 * r0.torque_ratio;
+  const auto r1 =
+      cw::generate_posture(robot, contacts, {}, robot.q_half_sitting, robot.q_half_sitting, lim);
+  ASSERT_TRUE(r1.ok) << r1.message;
+  EXPECT_TRUE(r1.torque_limited);
+  EXPECT_LE(ratio(r1), lim.torque_ratio + 0.01) << "free " << r0.torque_ratio;
+  std::printf("free posture %.3f of tau_max, limited %.3f (limit %.3f)\n", r0.torque_ratio,
+              ratio(r1), lim.torque_ratio);
+}
