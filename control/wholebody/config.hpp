@@ -22,14 +22,29 @@ struct TaskWeights {
   double momentum_xy = 1.0;
   double lz_dot = 0.0;  ///< track the preview's L̇z (future-work option; 0 = off)
   /// Posture (paper: 2), the joints only as mc_rtc's PostureTask (q̈ in rad/s², kp 25, kd 10).
-  /// At 2 the long walk fails whatever the gains, with momentum_xy 1 and base_orientation 2
-  /// (flat_long, eq. (18) at 1 kHz, 13 Dec): kp 25 / kd 10 QP infeasible at 2.95 s; mc_rtc's
-  /// default stiffness kp 1 / kd 2 falls at 7.65 s; kp 1 / kd 0.2 at 10.35 s; kp 0.25 / kd 1 at
-  /// 7.9 s. Even a near-zero set-point falls, which points at the weight itself: 2 on q̈ of 30
-  /// joints is a heavy acceleration penalty against the swing (tens of rad/s² on the swing leg).
-  /// Without the momentum task, weight 2 at kp 25 lets the plan drift sideways (measured L_x RMS
-  /// 1.2–1.6 against 0.65 kg m²/s at 0.2; CoM y 0.13 m at 7 s) and falls at 9.6 s. At 0.2 all
-  /// scenes pass.
+  /// Why 2 fails here (flat_long, 200 Hz reduced QP, each task's cost and the posture error per
+  /// joint logged every QP step, 13 Dec 15:00-16:00): the reference is the target stance's
+  /// posture, statically stable, its CoM over the supports (single-support stances 0.09 m over
+  /// the support foot), while the preview's CoM cuts across the weight shifts (plan CoM y within
+  /// ±0.015 m over the first 2 s). The support leg's joints are already fixed by the contact,
+  /// the CoM and the base orientation, so their posture error (0.3-0.5 rad on hip and ankle
+  /// pitch/roll from every transition start, up to 1 rad on the swing leg) can only shrink by
+  /// turning the base against base_orientation (2): at 2 the base rolls 0.3 rad during the second
+  /// step, both hip rolls -0.3 rad, and the QP goes infeasible: fall at 3.1 s. At the defaults
+  /// 0.2 and 0.35 complete, 0 falls at 6.6 s, 0.5 at 20.5 s, 0.7 at 13.5 s, 1 at 7.8 s, 1.4 at
+  /// 5.1 s (corniche-server --controller FILE). Not the cause alone: kp 0 / kd 0 (a q̈ penalty)
+  /// falls at 15 s. Not a fix: a reference moving from the transition start's configuration to
+  /// the target posture with the CoM plan's progress (2: 4.9 s; 0.2: 28.4 s), because the plan
+  /// never reaches the postures' CoMs sideways. What works on Mistral: the posture off the limbs
+  /// that carry a contact or target (TaskGains::posture_on_contact_limbs false) and L regulated
+  /// to zero (momentum_from_plan false): with 2 and every other weight of the paper, flat 0.7 mm,
+  /// flat_long 1.3 mm, corniche 0.8 mm, carry 1.8 mm CoM RMS at the defaults, and flat 0.7,
+  /// flat_long 1.2, corniche 0.8, carry 1.7 mm at 1 kHz eq. (18) (closed_loop::run). Tracking the
+  /// preview's L instead, the base pitches 0.3-0.5 rad (chest pitch on its limit) and flat_long
+  /// falls at 30.5 s. The default stays 0.2 because JVRC-1 flat does not pass with that
+  /// combination: it falls at 2.85 s (posture 1: 3.7 s, 0.5: 4.8 s; 0.2 completes, 1.1 mm).
+  /// Earlier gains with the posture on every joint (eq. (18), 1 kHz): kp 1 / kd 2 (mc_rtc's
+  /// stiffness) falls at 7.65 s, kp 1 / kd 0.2 at 10.35 s, kp 0.25 / kd 1 at 7.9 s.
   double posture = 0.2;
   /// Base (free-flyer) orientation to the stance posture's, on its 3 rotational dof, rad/s².
   /// Not a row of the paper's table: mc_rtc's PostureTask has no free-flyer rows (Tasks zeroes
@@ -61,6 +76,13 @@ struct TaskGains {
   double base_kp = 25.0, base_kd = 10.0;        ///< base orientation
   double target_kp = 400.0, target_kd = 40.0;   ///< contact targets / swing tracking
   double contact_kd = 20.0;                     ///< drift damping on non-sliding contacts
+  /// True (mc_rtc's PostureTask): the posture task on every joint. False: not on the joints of
+  /// a limb that carries an active contact or contact target (the unbranched chain from that
+  /// link up to the base or a branching body: a leg; an arm, not the chest). Those joints are
+  /// then set by the contact, CoM, base orientation and target tasks alone: the stance
+  /// postures' legs (CoM statically over the supports) disagree with the preview's CoM, and
+  /// that is what a posture weight of 2 fights (see TaskWeights::posture).
+  bool posture_on_contact_limbs = true;
 };
 
 /// Limits and velocity dampers (joint limits, collision avoidance).

@@ -106,6 +106,9 @@ const ConfigField kFields[] = {
                    "true: track the preview's L and Ldot; false: regulate L to zero"),
     CORNICHE_FIELD(gains, posture_kp, kNonNegative, "posture stiffness, 1/s^2"),
     CORNICHE_FIELD(gains, posture_kd, kNonNegative, "posture damping, 1/s"),
+    CORNICHE_FIELD(gains, posture_on_contact_limbs, kBoolean,
+                   "true: the posture task on every joint (mc_rtc); false: not on the limbs "
+                   "that carry a contact or a contact target (config.hpp)"),
     CORNICHE_FIELD(gains, base_kp, kNonNegative, "base orientation stiffness, 1/s^2"),
     CORNICHE_FIELD(gains, base_kd, kNonNegative, "base orientation damping, 1/s"),
     CORNICHE_FIELD(gains, target_kp, kNonNegative, "contact targets / swing tracking stiffness"),

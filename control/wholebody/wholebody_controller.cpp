@@ -46,7 +46,24 @@ WholeBodyController::WholeBodyController(const model::Model& model,
       J6_(model::Matrix6Xd::Zero(6, model.nv)),
       collision_(model, robot, config.dampers),
       damping_lo_(Eigen::VectorXd::Constant(model.nj, -1.0)),
-      damping_hi_(Eigen::VectorXd::Constant(model.nj, -1.0)) {}
+      damping_hi_(Eigen::VectorXd::Constant(model.nj, -1.0)),
+      children_(model.bodies.size(), 0) {
+  for (const model::Body& b : model.bodies)
+    if (b.parent >= 0) ++children_[static_cast<std::size_t>(b.parent)];
+}
+
+void WholeBodyController::free_limb(int frame) {
+  // From the frame's body up the tree while the chain is unbranched: a foot's leg up to the
+  // pelvis, a palm's arm up to the chest (which the other arm and the head share: kept).
+  int b = model_.frames[static_cast<std::size_t>(frame)].body;
+  while (b > 0) {
+    const model::Body& body = model_.bodies[static_cast<std::size_t>(b)];
+    if (body.joint_type != model::JointType::FreeFlyer)
+      qp_.input().posture_weight(body.idx_v) = 0.0;
+    if (body.parent <= 0 || children_[static_cast<std::size_t>(body.parent)] > 1) break;
+    b = body.parent;
+  }
+}
 
 void WholeBodyController::fill_dynamics() {
   WholeBodyInput& in = qp_.input();
@@ -188,6 +205,14 @@ void WholeBodyController::fill_tasks(const Eigen::Ref<const Eigen::VectorXd>& q,
     in.posture_rhs.tail(nj) =
         k.posture_kp * (ref.posture.tail(nj) - q.tail(nj)) - k.posture_kd * v.tail(nj);
     in.posture_weight.tail(nj).setConstant(w.posture);
+    if (!k.posture_on_contact_limbs) {
+      for (int i = 0; i < in.n_contacts; ++i) {
+        const int surface = ref.contacts[static_cast<std::size_t>(i)].surface;
+        free_limb(robot_.contacts[static_cast<std::size_t>(surface)].frame_id);
+      }
+      for (int i = 0; i < ref.n_targets && i < kMaxFrameTargets; ++i)
+        free_limb(ref.targets[static_cast<std::size_t>(i)].frame);
+    }
     const Eigen::Quaterniond qb(q(6), q(3), q(4), q(5));
     const Eigen::Quaterniond qr(ref.posture(6), ref.posture(3), ref.posture(4), ref.posture(5));
     const Eigen::Vector3d e =

@@ -7,11 +7,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
 #include "control/model/data.hpp"
 #include "control/model/robot_description.hpp"
-#include "control/wholebody/config.hpp"
 #include "control/wholebody/collision.hpp"
+#include "control/wholebody/config.hpp"
 #include "control/wholebody/wholebody_qp.hpp"
 
 namespace corniche::wholebody {
@@ -122,6 +123,10 @@ class WholeBodyController {
   // interval) for a joint moving at `speed` towards it; `xi` is that side's adapted gain.
   double damper_bound(double distance, double speed, double dt, double& xi) const;
 
+  // Sets the posture weight of the limb carrying `frame` to 0
+  // (TaskGains::posture_on_contact_limbs).
+  void free_limb(int frame);
+
   const model::Model& model_;
   const model::RobotDescription& robot_;
   ControllerConfig config_;
@@ -133,6 +138,7 @@ class WholeBodyController {
   // damper interval (raised if it enters faster than the nominal damper allows; see
   // fill_limits), −1 while it is outside.
   Eigen::VectorXd damping_lo_, damping_hi_;
+  std::vector<int> children_;  // (n bodies) number of child bodies of each body
 };
 
 }  // namespace corniche::wholebody

@@ -47,6 +47,7 @@ void expect_same(const cw::ControllerConfig& a, const cw::ControllerConfig& b) {
   EXPECT_EQ(g.momentum_from_plan, h.momentum_from_plan);
   EXPECT_EQ(g.posture_kp, h.posture_kp);
   EXPECT_EQ(g.posture_kd, h.posture_kd);
+  EXPECT_EQ(g.posture_on_contact_limbs, h.posture_on_contact_limbs);
   EXPECT_EQ(g.base_kp, h.base_kp);
   EXPECT_EQ(g.base_kd, h.base_kd);
   EXPECT_EQ(g.target_kp, h.target_kp);
@@ -136,6 +137,8 @@ gains:
       flip(d0.gains.momentum_from_plan) + R"(
   posture_kp: 1.0
   posture_kd: 2.0
+  posture_on_contact_limbs: )" +
+      flip(d0.gains.posture_on_contact_limbs) + R"(
   base_kp: 26.5
   base_kd: 11.5
   target_kp: 401.5
@@ -186,6 +189,7 @@ machine:
   want.gains.momentum_from_plan = !d0.gains.momentum_from_plan;
   want.gains.posture_kp = 1.0;
   want.gains.posture_kd = 2.0;
+  want.gains.posture_on_contact_limbs = !d0.gains.posture_on_contact_limbs;
   want.gains.base_kp = 26.5;
   want.gains.base_kd = 11.5;
   want.gains.target_kp = 401.5;

@@ -393,3 +393,51 @@ TEST_F(Mistral, BaseOrientationTaskTurnsTheBaseTowardsTheStanceOrientation) {
   ASSERT_EQ(off.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
   EXPECT_LT(off.qdd().segment<3>(3).norm(), 1e-2 * expected.norm());
 }
+
+// TaskGains::posture_on_contact_limbs false: no posture on the limbs that carry a contact or a
+// contact target, the unbranched chain from that link to the base or a branching body. The
+// expected joints are Mistral's by name (the URDF's legs and arm), not from the tree walk.
+TEST_F(Mistral, PostureLeavesTheLimbsOfContactsAndTargetsToTheirTasks) {
+  const cm::Model& m = robot->model;
+  const Eigen::VectorXd q = robot->q_half_sitting;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  auto ref = standing_reference(q);
+  cm::Data d(m);
+  cm::forwardKinematics(m, d, q);
+  cm::updateFramePlacements(m, d);
+  const int palm = robot->contacts[2].frame_id;  // left_hand, l_palm: a reach target
+  ASSERT_EQ(robot->contacts[2].name, "left_hand");
+  ref.n_targets = 1;
+  ref.targets[0].frame = palm;
+  ref.targets[0].position = d.X_world_frame[static_cast<std::size_t>(palm)].p;
+  ref.targets[0].rotation = d.X_world_frame[static_cast<std::size_t>(palm)].R;
+  ref.targets[0].position_weight = 20.0;
+  ref.targets[0].orientation_weight = 150.0;
+  const std::vector<std::string> free = {
+      "l_hip_yaw",     "l_hip_roll",   "l_hip_pitch",      "l_knee",          "l_ankle_pitch",
+      "l_ankle_roll",  "r_hip_yaw",    "r_hip_roll",       "r_hip_pitch",     "r_knee",
+      "r_ankle_pitch", "r_ankle_roll", "l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw",
+      "l_elbow",       "l_wrist_yaw",  "l_wrist_pitch"};
+  const std::vector<std::string> kept = {"chest_yaw",     "chest_pitch",      "neck_yaw",
+                                         "neck_pitch",    "r_shoulder_pitch", "r_elbow",
+                                         "r_wrist_pitch", "r_gripper"};
+  auto weight_of = [&](const cw::WholeBodyController& wbc, const std::string& joint) {
+    for (int j = 0; j < m.nj; ++j)
+      if (m.joint_names[static_cast<std::size_t>(j)] == joint)
+        return wbc.qp().input().posture_weight(6 + j);
+    ADD_FAILURE() << "no joint " << joint;
+    return -1.0;
+  };
+  cw::ControllerConfig config;
+  config.weights.posture = 2.0;
+  config.gains.posture_on_contact_limbs = false;
+  cw::WholeBodyController wbc(m, *robot, config);
+  ASSERT_EQ(wbc.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
+  for (const auto& j : free) EXPECT_EQ(weight_of(wbc, j), 0.0) << j;
+  for (const auto& j : kept) EXPECT_EQ(weight_of(wbc, j), 2.0) << j;
+  // The default (mc_rtc's PostureTask) keeps the posture on every joint.
+  config.gains.posture_on_contact_limbs = true;
+  cw::WholeBodyController all(m, *robot, config);
+  ASSERT_EQ(all.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
+  for (const auto& j : free) EXPECT_EQ(weight_of(all, j), 2.0) << j;
+}
