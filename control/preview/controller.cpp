@@ -292,9 +292,17 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
   for (const MassChange& mc : sch.mass_changes)
     if (mc.time <= t + kEventTol) mass += mc.mass;
   const Eigen::Vector3d r0 = R * ms.com, v0 = R * ms.com_velocity, L0 = R * ms.angular_momentum;
-  const double r3_final = (R * sch.final_com).z();
-  const double t_arrive = std::max(sch.final_time, t + st.axis_settle_time);
-  const double v3_const = (r3_final - r0.z()) / (t_arrive - t);
+  // Preferred-axis goal (III-C): the last stance's CoM at its time, or (AxisGoal::Window) the
+  // CoM reference path where the window ends when the sequence goes on past it.
+  double t_goal = sch.final_time, r3_goal = (R * sch.final_com).z();
+  if (st.axis_goal == Settings::AxisGoal::Window && t + st.horizon < sch.final_time) {
+    Eigen::Vector3d p, v;
+    t_goal = t + st.horizon;
+    sch.com_reference.at(t_goal, p, v);
+    r3_goal = (R * p).z();
+  }
+  const double t_arrive = std::max(t_goal, t + st.axis_settle_time);
+  const double v3_const = (r3_goal - r0.z()) / (t_arrive - t);
   const double tau3 = std::max(st.axis_velocity_time_constant, 1e-6);
   const double m0 = mass;  // mass of the measured state
   int last_checked = -1;
@@ -317,8 +325,8 @@ ReplanResult PreviewController::replan(const Schedule& sch, double t, const Meas
     kn.duration = T;
     kn.mass = mass;
     kn.gravity = g_w;
-    // Preferred axis (III-C): constant velocity to the final CoM, joined smoothly from the
-    // measured velocity; zero velocity after the arrival time.
+    // Preferred axis (III-C): constant velocity to the goal, joined smoothly from the measured
+    // velocity; zero velocity after the arrival time.
     const double t_next = w.times[k + 1];
     const double v_des = t_next >= t_arrive - kEventTol
                              ? 0.0

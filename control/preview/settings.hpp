@@ -31,8 +31,21 @@ struct Settings {
   double replan_period = 0.1;  ///< s, receding-horizon period (replan_due)
   /// Time constant with which the preferred-axis velocity joins its constant reference, s.
   double axis_velocity_time_constant = 0.2;
-  /// Shortest time over which the preferred-axis coordinate is brought to the final CoM, s.
+  /// Shortest time over which the preferred-axis coordinate is brought to its goal, s.
   double axis_settle_time = 1.0;
+  /// Goal of the preferred-axis reference (III-C: constant velocity from the current CoM to a
+  /// goal CoM along w3, "divided by the difference between final and current times").
+  enum class AxisGoal {
+    /// The CoM reference path (III-C's gross segments, the one w1, w2 track) at the end of the
+    /// preview window, or the last stance's CoM when the sequence ends within it: the height
+    /// the window's stances call for. Heading for a last stance tens of seconds away instead
+    /// gives a near-zero speed from wherever the CoM is, which restores no height: JVRC-1's
+    /// CoM sank 0.88 -> 0.70 m over the corniche's hand-held shuffle (stances at 0.86-0.91 m).
+    Window,
+    /// Always the last stance's CoM at the last stance time (the paper's literal wording).
+    Final,
+  };
+  AxisGoal axis_goal = AxisGoal::Window;
   /// Check that every stance of the window can hold the robot statically at its reference CoM
   /// (an infeasible stance is reported Infeasible with the stance named).
   bool check_stances = true;

@@ -17,6 +17,7 @@
 #include <filesystem>
 
 #include "control/scene/parse.hpp"
+#include "control/wholebody/config_file.hpp"
 #include "tests/closed_loop/run_scene.hpp"
 
 namespace corniche::closed_loop::jvrc1_test {
@@ -38,6 +39,17 @@ inline const cm::RobotDescription& jvrc1() {
   return r;
 }
 
+/// The settings the server uses for JVRC-1: defaults < the robot's `controller:` section <
+/// the file JVRC1_CONTROLLER names (what the server's --controller does).
+inline cw::ControllerConfig jvrc1_config() {
+  cw::ControllerConfig c =
+      cw::load_controller_section(CORNICHE_SOURCE_DIR "/tests/control/model/data/jvrc1.yaml",
+                                  "controller", cw::ControllerConfig{})
+          .value_or(cw::ControllerConfig{});
+  if (const char* f = std::getenv("JVRC1_CONTROLLER")) c = cw::load_controller_config(f, c);
+  return c;
+}
+
 /// The scene of tests/closed_loop/data/ (JVRC1_SCENE=file.yaml there runs another one instead).
 inline cs::Scene jvrc1_scene(const char* name) {
   if (const char* e = std::getenv("JVRC1_SCENE")) name = e;
@@ -48,13 +60,22 @@ inline cs::Scene jvrc1_scene(const char* name) {
 /// the surfaces' wrenches (what made the diagnosis of the flat walk), both wrists' positions and
 /// every link the terrain presses on (World::link_touches; what showed the corniche's right hand
 /// reaching across under the plank); JVRC1_JOINTS=1 adds every joint position.
-inline void trace(const cs::Scene& scene, double max_time) {
+inline void trace(const cs::Scene& scene, double max_time,
+                  const cw::ControllerConfig& config = {}) {
   const auto& robot = jvrc1();
   corniche::sim::World world(robot, scene);
-  cw::Controller c(robot.model, robot, scene, {});
+  cw::Controller c(robot.model, robot, scene, config);
   auto m = cw::MeasuredState::zeros(robot.model, robot, scene);
   cl::measure(world, robot, m);
   c.reset(m);
+  // The planned swings (eq. 16): waypoint and target of every make transition.
+  if (const auto* seq = c.snapshot().sequence)
+    for (std::size_t k = 0; k < seq->transitions.size(); ++k)
+      if (const auto& sw = seq->transitions[k].swing)
+        std::printf("swing %zu->%zu [%.2f, %.2f] s waypoint %.3f %.3f %.3f target %.3f %.3f %.3f\n",
+                    k, k + 1, sw->start_time(), sw->end_time(), sw->waypoint().x(),
+                    sw->waypoint().y(), sw->waypoint().z(), sw->target().x(), sw->target().y(),
+                    sw->target().z());
   Eigen::VectorXd peak = Eigen::VectorXd::Zero(robot.model.nj);
   std::vector<corniche::sim::LinkTouch> touches;
   while (world.time() < max_time) {
@@ -106,9 +127,10 @@ inline void trace(const cs::Scene& scene, double max_time) {
 }
 
 /// Runs a scene to its end, printing the figures.
-inline cl::RunResult run_scene(const cs::Scene& s, double max_time) {
-  if (std::getenv("JVRC1_DEBUG") != nullptr) trace(s, max_time);
-  const auto r = cl::run(jvrc1(), s, cw::ControllerConfig{}, max_time);
+inline cl::RunResult run_scene(const cs::Scene& s, double max_time,
+                               const cw::ControllerConfig& config = jvrc1_config()) {
+  if (std::getenv("JVRC1_DEBUG") != nullptr) trace(s, max_time, config);
+  const auto r = cl::run(jvrc1(), s, config, max_time);
   std::printf("%s: completed %d t %.2f s com rms %.4f max %.4f friction %ld/%ld min base %.3f %s\n",
               s.name.c_str(), r.completed, r.sim_time, r.com_rms, r.com_max, r.friction_violations,
               r.contact_samples, r.min_base_height, r.failure.c_str());

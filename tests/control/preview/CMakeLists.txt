@@ -18,3 +18,5 @@ corniche_add_test(NAME preview_tool_test SOURCES tool_test.cpp LIBS nlohmann_jso
 target_compile_definitions(preview_tool_test PRIVATE
   CORNICHE_PREVIEW_TOOL="$<TARGET_FILE:corniche-preview>")
 add_dependencies(preview_tool_test corniche-preview)
+corniche_add_test(NAME preview_axis_goal_test SOURCES axis_goal_test.cpp LIBS corniche_preview
+                  LABELS unit TIMEOUT 60)
