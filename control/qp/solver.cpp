@@ -227,7 +227,7 @@ struct Solver::Workspace {
     proximal = false;
     eps = 0.0;
     load_h(p, 0.0);
-    blocks.find(L.topLeftCorner(n, n));
+    blocks.find(L.topLeftCorner(n, n), p.dense_tail);
     int fail = blocks.cholesky(L.topLeftCorner(n, n));
     if (fail < 0) {
       const double min_pivot = n > 0 ? L.diagonal().head(n).array().square().minCoeff() : 1.0;

@@ -45,6 +45,12 @@ struct Problem {
   Eigen::VectorXd l, u;  ///< (n_ineq) each, -inf / +inf allowed; l ≤ u
   Eigen::VectorXd lb;    ///< (n) lower bounds, -inf allowed (default -inf)
   Eigen::VectorXd ub;    ///< (n) upper bounds, +inf allowed (default +inf)
+  /// Structure hint, not data: the last `dense_tail` variables may be coupled in H to all the
+  /// others, the first n − dense_tail only in blocks among themselves (an arrowhead, e.g. the
+  /// contact forces first and the accelerations last). The factor then keeps the leading
+  /// blocks free of fill (detail/blocks). Any value gives the same solution; 0: H's own
+  /// block-diagonal partition.
+  int dense_tail = 0;
 };
 
 /// Every tuning constant of the solver with its default.

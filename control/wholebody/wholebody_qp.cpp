@@ -7,6 +7,13 @@ namespace corniche::wholebody {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+WholeBodyQp::SolveObserver g_observer = nullptr;
+void* g_observer_user = nullptr;
+}  // namespace
+
+void WholeBodyQp::set_solve_observer(SolveObserver observer, void* user) {
+  g_observer = observer;
+  g_observer_user = user;
 }
 
 // One Problem per contact configuration, allocated the first time that configuration is met.
@@ -62,24 +69,31 @@ WholeBodyQp::WholeBodyQp(const WholeBodySizes& sizes, const qp::Settings& settin
   for (auto& d : in_.dampers) d.J = Eigen::RowVectorXd::Zero(nv);
   x_ = Eigen::VectorXd::Zero(max_dimensions(sizes).n);
   dyn_ = Eigen::MatrixXd::Zero(nv, max_dimensions(sizes).n);
+  const int ny_max = max_dimensions(sizes).n;
+  reg_cols_.assign(static_cast<std::size_t>(ny_max), 0);
+  reg_rows_ = Eigen::MatrixXd::Zero(nv, ny_max);
 }
 
 WholeBodyQp::~WholeBodyQp() = default;
 
-VariableLayout WholeBodyQp::make_layout() const {
+VariableLayout WholeBodyQp::make_layout(bool lambda_first) const {
   VariableLayout L;
   L.nv = sizes_.nv;
   L.n_object = in_.has_object ? 6 : 0;
   L.n_tau = sizes_.nv - 6;
   L.n_contacts = std::min(in_.n_contacts, sizes_.max_contacts);
-  int off = L.n_accel();
+  L.n_lambda = 0;
   for (int c = 0; c < L.n_contacts; ++c) {
     const int ng = in_.contacts[static_cast<std::size_t>(c)].n_gen;
-    L.lambda_offset[static_cast<std::size_t>(c)] = off;
     L.lambda_size[static_cast<std::size_t>(c)] = ng;
-    off += ng;
+    L.n_lambda += ng;
   }
-  L.n_lambda = off - L.n_accel();
+  L.lambda_first = lambda_first;
+  int off = L.lambda();
+  for (int c = 0; c < L.n_contacts; ++c) {
+    L.lambda_offset[static_cast<std::size_t>(c)] = off;
+    off += L.lambda_size[static_cast<std::size_t>(c)];
+  }
   return L;
 }
 
@@ -97,9 +111,10 @@ void WholeBodyQp::contact_force_columns(const VariableLayout& L,
 void WholeBodyQp::assemble_shared(const VariableLayout& L, qp::Problem& p, int row0,
                                   int object_row) const {
   const int nv = L.nv, no = L.n_object, nacc = L.n_accel();
+  const int a0 = L.qdd(), o0 = L.qdd_object();
   // Object dynamics (eq. 19, second block row): M_o q̈_o + Σ J_oᵀ W λ = −h_o (reaction forces).
   if (no > 0) {
-    p.A_eq.block(object_row, nv, 6, 6) = in_.M_object;
+    p.A_eq.block(object_row, o0, 6, 6) = in_.M_object;
     p.b_eq.segment(object_row, 6) = -in_.h_object;
   }
   const double kd = in_.contact_damping;
@@ -110,11 +125,11 @@ void WholeBodyQp::assemble_shared(const VariableLayout& L, qp::Problem& p, int r
     const auto W = ci.W.leftCols(ng);
     // Non-sliding contact acceleration (eqs. 20–21), 6 rows per contact.
     const int r = row0 + 6 * c;
-    p.A_eq.block(r, 0, 6, nv) = ci.J;
+    p.A_eq.block(r, a0, 6, nv) = ci.J;
     p.b_eq.segment(r, 6) = -ci.Jdot_v - kd * ci.twist;
     if (ci.on_object && no > 0) {
       p.A_eq.block(object_row, off, 6, ng).noalias() = ci.J_object.transpose() * W;
-      p.A_eq.block(r, nv, 6, 6) = -ci.J_object;
+      p.A_eq.block(r, o0, 6, 6) = -ci.J_object;
       p.b_eq.segment(r, 6) += ci.Jdot_v_object + kd * ci.twist_object;
     }
     // Force task on the contact's total normal force, and per-contact force weight.
@@ -132,21 +147,22 @@ void WholeBodyQp::assemble_shared(const VariableLayout& L, qp::Problem& p, int r
     if (!t.active || t.rows <= 0) continue;
     const auto J = t.J.topLeftCorner(t.rows, nacc);
     const auto w = t.weight.head(t.rows).asDiagonal();
-    p.H.topLeftCorner(nacc, nacc).noalias() += J.transpose() * w * J;
-    p.g.head(nacc).noalias() -= J.transpose() * (w * t.rhs.head(t.rows));
+    p.H.block(a0, a0, nacc, nacc).noalias() += J.transpose() * w * J;
+    p.g.segment(a0, nacc).noalias() -= J.transpose() * (w * t.rhs.head(t.rows));
   }
   // Posture (diagonal on q̈_r), object-acceleration penalty (V-C) and regularisation.
-  p.H.diagonal().head(nv) += in_.posture_weight + Eigen::VectorXd::Constant(nv, in_.qdd_reg);
-  p.g.head(nv) -= in_.posture_weight.cwiseProduct(in_.posture_rhs);
-  if (no > 0) p.H.diagonal().segment(nv, 6).array() += in_.object_acc_weight + in_.qdd_reg;
+  p.H.diagonal().segment(a0, nv) += in_.posture_weight;
+  p.H.diagonal().segment(a0, nv).array() += in_.qdd_reg;
+  p.g.segment(a0, nv) -= in_.posture_weight.cwiseProduct(in_.posture_rhs);
+  if (no > 0) p.H.diagonal().segment(o0, 6).array() += in_.object_acc_weight + in_.qdd_reg;
   p.H.diagonal().segment(L.lambda(), L.n_lambda).array() += in_.lambda_reg;
 
   // Bounds: joint-limit dampers on q̈, free object, λ ≥ 0.
-  p.lb.head(nv) = in_.qdd_lo;
-  p.ub.head(nv) = in_.qdd_hi;
+  p.lb.segment(a0, nv) = in_.qdd_lo;
+  p.ub.segment(a0, nv) = in_.qdd_hi;
   if (no > 0) {
-    p.lb.segment(nv, 6).setConstant(-kInf);
-    p.ub.segment(nv, 6).setConstant(kInf);
+    p.lb.segment(o0, 6).setConstant(-kInf);
+    p.ub.segment(o0, 6).setConstant(kInf);
   }
   p.lb.segment(L.lambda(), L.n_lambda).setZero();
   p.ub.segment(L.lambda(), L.n_lambda).setConstant(kInf);
@@ -154,6 +170,7 @@ void WholeBodyQp::assemble_shared(const VariableLayout& L, qp::Problem& p, int r
 
 void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
   const int nv = L.nv, na = L.n_tau, nacc = L.n_accel();
+  p.dense_tail = 0;
   p.H.setZero();
   p.g.setZero();
   p.A_eq.setZero();
@@ -183,8 +200,61 @@ void WholeBodyQp::assemble(const VariableLayout& L, qp::Problem& p) const {
   }
 }
 
+void WholeBodyQp::torque_regularisation(const Eigen::Ref<const Eigen::MatrixXd>& Da,
+                                        const Eigen::Ref<const Eigen::VectorXd>& ha,
+                                        qp::Problem& p) {
+  // Row j of D_a (joint j's torque) is non-zero only on the base, the joints of its branch
+  // (CRBA couples a joint to its ancestors and descendants only) and the λ of the contacts
+  // whose chain holds it: a leg joint touches ~28 of the ~106 columns, and no leg row touches
+  // the other foot or the palms. The dense ρ D_aᵀ D_a (na · ny² / 2) is mostly products of
+  // zeros; instead the rows are taken in runs whose non-zeros lie in one column set P (a
+  // branch) and each run's small Gram block G_Pᵀ G_P is added at P × P. (This saves little
+  // time by itself; what matters is the pattern it leaves, see solve().)
+  const int na = static_cast<int>(Da.rows()), ny = static_cast<int>(Da.cols());
+  const double rho = in_.tau_reg;
+  auto& cols = reg_cols_;
+  int r = 0;
+  while (r < na) {
+    int np = 0;
+    for (int c = 0; c < ny; ++c)
+      if (Da(r, c) != 0.0) cols[static_cast<std::size_t>(np++)] = c;
+    // extend the run while the next row has exactly that set (a subset would do, but would
+    // let an arm's rows join the torso's larger set)
+    int e = r + 1;
+    for (; e < na; ++e) {
+      int inside = 0;
+      for (int k = 0; k < np; ++k) inside += Da(e, cols[static_cast<std::size_t>(k)]) != 0.0;
+      if (inside != np) break;
+      int total = 0;
+      for (int c = 0; c < ny; ++c) total += Da(e, c) != 0.0;
+      if (total != np) break;
+    }
+    // this run's rows on its columns, gathered (m x np, m ≤ a branch's joints), their Gram
+    // block added at cols × cols by plain loops (Eigen's set-up costs more than these sums)
+    const int m = e - r;
+    double* G = reg_rows_.data();  // column k of the run at G + k m
+    for (int k = 0; k < np; ++k)
+      for (int i = 0; i < m; ++i) G[k * m + i] = Da(r + i, cols[static_cast<std::size_t>(k)]);
+    for (int b = 0; b < np; ++b) {
+      const double* gb = G + b * m;
+      const int cb = cols[static_cast<std::size_t>(b)];
+      double gh = 0.0;
+      for (int i = 0; i < m; ++i) gh += gb[i] * ha(r + i);
+      p.g(cb) += rho * gh;
+      for (int a = b; a < np; ++a) {
+        const double* ga = G + a * m;
+        double sum = 0.0;
+        for (int i = 0; i < m; ++i) sum += ga[i] * gb[i];
+        p.H(cols[static_cast<std::size_t>(a)], cb) += rho * sum;
+      }
+    }
+    r = e;
+  }
+}
+
 void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
   const int nv = L.nv, na = L.n_tau, ny = L.tau();
+  p.dense_tail = L.lambda_first ? L.n_accel() : 0;
   p.H.setZero();
   p.g.setZero();
   p.A_eq.setZero();
@@ -195,7 +265,7 @@ void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
   // equalities (no actuation there), the joint rows *define* τ = D_a y + h_a.
   auto D = dyn_.leftCols(ny);
   D.setZero();
-  D.leftCols(nv) = in_.M;
+  D.middleCols(L.qdd(), nv) = in_.M;
   contact_force_columns(L, D);
   p.A_eq.topRows(6) = D.topRows(6);
   p.b_eq.head(6) = -in_.h.head(6);
@@ -208,16 +278,15 @@ void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
   p.l.head(na) = -in_.tau_max - ha;
   p.u.head(na) = in_.tau_max - ha;
   // τ regularisation ½ ρ ‖D_a y + h_a‖²: H += ρ D_aᵀ D_a (lower triangle, mirrored), g += ρ D_aᵀ
-  // h_a.
+  // h_a, on D_a's non-zeros only (torque_regularisation below).
   if (in_.tau_reg > 0.0 && na > 0) {
-    p.H.selfadjointView<Eigen::Lower>().rankUpdate(Da.transpose(), in_.tau_reg);
+    torque_regularisation(Da, ha, p);
     p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
-    p.g.noalias() += in_.tau_reg * (Da.transpose() * ha);
   }
   // Collision velocity dampers after the torque rows (inactive rows left free).
   for (int k = 0; k < static_cast<int>(p.A.rows()) - na; ++k) {
     if (k < in_.n_dampers) {
-      p.A.row(na + k).head(nv) = in_.dampers[static_cast<std::size_t>(k)].J;
+      p.A.row(na + k).segment(L.qdd(), nv) = in_.dampers[static_cast<std::size_t>(k)].J;
       p.l(na + k) = in_.dampers[static_cast<std::size_t>(k)].lower;
     } else {
       p.l(na + k) = -kInf;
@@ -227,8 +296,14 @@ void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
 }
 
 qp::Result WholeBodyQp::solve() {
-  const VariableLayout L = make_layout();
   const bool reduced = in_.eliminate_torques;
+  // The reduced QP is solved on y = [λ, q̈_r, q̈_o]: its τ regularisation ρ‖τ(y)‖² couples the
+  // forces of a contact to the accelerations and to the contacts sharing a joint with it (the
+  // palms through the torso) but the feet to nothing else, so with λ first H is an arrowhead
+  // (force blocks, then the dense acceleration block) whose factor has no fill between the
+  // force blocks, and the contact rows J q̈ (on the accelerations only) are solved in the last
+  // block alone (qp::Problem::dense_tail).
+  const VariableLayout L = make_layout(reduced);
   qp::Dimensions d;
   if (reduced) {
     d.n = L.tau();
@@ -253,16 +328,19 @@ qp::Result WholeBodyQp::solve() {
     assemble(L, *p);
   const qp::Result r = solver_.solve(*p);
   if (r.status == qp::Status::Optimal) {
-    layout_ = L;
+    layout_ = make_layout(false);  // x_ is in eq. (18)'s order
     if (reduced) {
-      const int ny = L.tau(), na = L.n_tau;
-      x_.head(ny) = solver_.x();
-      x_.segment(ny, na).noalias() = p->A.topRows(na) * x_.head(ny);
-      x_.segment(ny, na) += in_.h.tail(na);
+      const int na = L.n_tau, nacc = L.n_accel();
+      const auto y = solver_.x();
+      x_.head(nacc) = y.segment(L.qdd(), nacc);
+      x_.segment(layout_.lambda(), L.n_lambda) = y.segment(L.lambda(), L.n_lambda);
+      x_.segment(layout_.tau(), na).noalias() = p->A.topRows(na) * y;
+      x_.segment(layout_.tau(), na) += in_.h.tail(na);
     } else {
       x_.head(L.n()) = solver_.x();
     }
   }
+  if (g_observer != nullptr) g_observer(*this, r, g_observer_user);
   return r;
 }
 

@@ -107,6 +107,8 @@ class WholeBodyQp {
   explicit WholeBodyQp(const WholeBodySizes& sizes, const qp::Settings& settings = {});
   ~WholeBodyQp();
 
+  /// The sizes this QP was built for.
+  const WholeBodySizes& sizes() const { return sizes_; }
   /// The input to fill before solve().
   WholeBodyInput& input() { return in_; }
   const WholeBodyInput& input() const { return in_; }
@@ -119,7 +121,8 @@ class WholeBodyQp {
   /// of eq. (18), τ included, whichever formulation was solved.
   const VariableLayout& layout() const { return layout_; }
   /// The last assembled problem (for tests and failure reports): the reduced QP on
-  /// [q̈_r, q̈_o, λ] (layout().tau() variables) or the full one, as last solved.
+  /// [λ, q̈_r, q̈_o] (layout().tau() variables, VariableLayout::lambda_first) or the full one,
+  /// as last solved.
   const qp::Problem& problem() const;
   /// Full solution x of the last successful solve (layout().n()).
   const Eigen::VectorXd& x() const { return x_; }
@@ -136,8 +139,14 @@ class WholeBodyQp {
   /// Describes equality row r of the last problem in words ("dynamics row 3", "contact 1 row 2").
   const char* describe_equality(int r) const;
 
+  /// Called at the end of every solve() of any WholeBodyQp of the process with its input and
+  /// result; for tools recording the QPs a closed loop solves (the carry bench replays them).
+  /// nullptr (the default) for none. Not thread-safe: set it before the loop runs.
+  using SolveObserver = void (*)(const WholeBodyQp& qp, const qp::Result& result, void* user);
+  static void set_solve_observer(SolveObserver observer, void* user);
+
  private:
-  VariableLayout make_layout() const;
+  VariableLayout make_layout(bool lambda_first) const;
   void assemble(const VariableLayout& L, qp::Problem& p) const;
   void assemble_reduced(const VariableLayout& L, qp::Problem& p);  // uses dyn_
   // The parts both formulations share, on the variables [q̈_r, q̈_o, λ] (the first
@@ -146,6 +155,9 @@ class WholeBodyQp {
   // dynamics rows written to `dyn` (nv x L.tau(), the robot dynamics' λ part).
   void assemble_shared(const VariableLayout& L, qp::Problem& p, int row0, int object_row) const;
   void contact_force_columns(const VariableLayout& L, Eigen::Ref<Eigen::MatrixXd> dyn) const;
+  // H += ρ D_aᵀ D_a (lower triangle), g += ρ D_aᵀ h_a on D_a's (na x ny) sparsity.
+  void torque_regularisation(const Eigen::Ref<const Eigen::MatrixXd>& Da,
+                             const Eigen::Ref<const Eigen::VectorXd>& ha, qp::Problem& p);
 
   WholeBodySizes sizes_;
   WholeBodyInput in_;
@@ -158,6 +170,9 @@ class WholeBodyQp {
   bool problem_reduced_ = false;   // *problem_ is the reduced QP
   Eigen::MatrixXd dyn_;  // (nv x max n) robot dynamics [M, 0, −Jᵀ W] of the reduced QP
   Eigen::VectorXd x_;    // (max n) last successful solution
+  // torque_regularisation's workspace: a run's column set and its rows gathered
+  std::vector<int> reg_cols_;  // (max n)
+  Eigen::MatrixXd reg_rows_;   // (nv x max n)
 };
 
 }  // namespace corniche::wholebody

@@ -11,18 +11,23 @@ Blocks::Blocks(int max_n) {
   segs_.reserve(static_cast<size_t>(std::max(max_n, 1)));
   end_.assign(static_cast<size_t>(max_n), 0);
   seg_of_.assign(static_cast<size_t>(max_n), 0);
+  coupled_.assign(static_cast<size_t>(std::max(max_n, 1)), 0);
 }
 
-void Blocks::find(const Eigen::Ref<const Eigen::MatrixXd>& S) {
+void Blocks::find(const Eigen::Ref<const Eigen::MatrixXd>& S, int tail) {
   const int n = static_cast<int>(S.rows());
+  const int b = n - std::clamp(tail, 0, n);
+  n_ = n;
+  border_ = b;
   segs_.clear();
   // reach = the last row coupled (through the lower triangle) to any column so far; a block
   // closes at column c when no row below c is coupled to columns ≤ c. Each column is scanned
   // from the bottom only down to the current reach, so a dense matrix costs n comparisons.
+  // Rows of the border are left out: they may be coupled to anything.
   int reach = -1, start = 0;
-  for (int c = 0; c < n; ++c) {
+  for (int c = 0; c < b; ++c) {
     const double* col = S.col(c).data();
-    for (int r = n - 1; r > std::max(reach, c); --r)
+    for (int r = b - 1; r > std::max(reach, c); --r)
       if (col[r] != 0.0) {
         reach = r;
         break;
@@ -36,16 +41,26 @@ void Blocks::find(const Eigen::Ref<const Eigen::MatrixXd>& S) {
       segs_.push_back(Segment{start, c + 1, single});
     start = c + 1;
   }
-  for (int k = 0; k < static_cast<int>(segs_.size()); ++k)
-    for (int j = segs_[k].begin; j < segs_[k].end; ++j) {
-      end_[j] = segs_[k].diagonal ? j + 1 : segs_[k].end;
+  const int leading = static_cast<int>(segs_.size());
+  if (b < n) segs_.push_back(Segment{b, n, false});
+  for (int k = 0; k < static_cast<int>(segs_.size()); ++k) {
+    const Segment& s = segs_[k];
+    coupled_[k] = 0;
+    if (k < leading && b < n)
+      coupled_[k] = !S.block(b, s.begin, n - b, s.end - s.begin).isZero(0.0);
+    for (int j = s.begin; j < s.end; ++j) {
+      end_[j] = coupled_[k] ? n : (s.diagonal ? j + 1 : s.end);
       seg_of_[j] = k;
     }
+  }
 }
 
 void Blocks::set_dense(int n) {
   segs_.clear();
+  n_ = n;
+  border_ = n;
   if (n > 0) segs_.push_back(Segment{0, n, false});
+  coupled_[0] = 0;
   for (int j = 0; j < n; ++j) {
     end_[j] = n;
     seg_of_[j] = 0;
@@ -53,17 +68,54 @@ void Blocks::set_dense(int n) {
 }
 
 int Blocks::cholesky(Eigen::Ref<Eigen::MatrixXd> A) const {
-  for (const Segment& s : segs_) {
+  const int b = border_, nb = n_ - border_;
+  for (int k = 0; k < static_cast<int>(segs_.size()); ++k) {
+    const Segment& s = segs_[k];
     const int len = s.end - s.begin;
-    if (!s.diagonal) {
+    if (s.begin >= b) {  // the border, after every leading block has updated it
       const int fail = cholesky_lower_inplace(A.block(s.begin, s.begin, len, len));
       if (fail >= 0) return s.begin + fail;
       continue;
     }
-    for (int i = s.begin; i < s.end; ++i) {
-      const double d = A(i, i);
-      if (!(d > 0.0) || !std::isfinite(d)) return i;
-      A(i, i) = std::sqrt(d);
+    if (!s.diagonal) {
+      const int fail = cholesky_lower_inplace(A.block(s.begin, s.begin, len, len));
+      if (fail >= 0) return s.begin + fail;
+    } else {
+      for (int i = s.begin; i < s.end; ++i) {
+        const double d = A(i, i);
+        if (!(d > 0.0) || !std::isfinite(d)) return i;
+        A(i, i) = std::sqrt(d);
+      }
+    }
+    if (!coupled_[k]) continue;
+    // border rows of this block: L_Bs = S_Bs L_ss⁻ᵀ, then S_BB −= L_Bs L_Bsᵀ (lower part, in
+    // strips of kStrip columns and of kStrip inner columns: Eigen's product buffers stay on
+    // the stack)
+    constexpr int kStrip = 32;
+    auto LBs = A.block(b, s.begin, nb, len);
+    if (s.diagonal) {
+      LBs.array().rowwise() /= A.diagonal().segment(s.begin, len).transpose().array();
+    } else {
+      // blocked by kStrip columns: X_i = (S_i − Σ_{p<i} X_p L_ipᵀ) L_ii⁻ᵀ
+      const auto Lss = A.block(s.begin, s.begin, len, len);
+      for (int i = 0; i < len; i += kStrip) {
+        const int w = std::min(kStrip, len - i);
+        for (int q = 0; q < i; q += kStrip)
+          LBs.middleCols(i, w).noalias() -=
+              LBs.middleCols(q, kStrip) * Lss.block(i, q, w, kStrip).transpose();
+        Lss.block(i, i, w, w)
+            .triangularView<Eigen::Lower>()
+            .adjoint()
+            .template solveInPlace<Eigen::OnTheRight>(LBs.middleCols(i, w));
+      }
+    }
+    for (int i = 0; i < len; i += kStrip) {
+      const int w = std::min(kStrip, len - i);
+      for (int j = 0; j < nb; j += kStrip) {
+        const int c = std::min(kStrip, nb - j);
+        A.block(b + j, b + j, nb - j, c).noalias() -=
+            LBs.block(j, i, nb - j, w) * LBs.block(j, i, c, w).transpose();
+      }
     }
   }
   return -1;
@@ -71,22 +123,35 @@ int Blocks::cholesky(Eigen::Ref<Eigen::MatrixXd> A) const {
 
 void Blocks::forward(const Eigen::Ref<const Eigen::MatrixXd>& L, double* y, int lo, int hi) const {
   if (hi <= lo) return;
+  const int b = border_, nb = n_ - border_;
+  const bool into_border = hi > b;
   for (int k = seg_of_[lo]; k < static_cast<int>(segs_.size()) && segs_[k].begin < hi; ++k) {
     const Segment& s = segs_[k];
     const int a = std::max(lo, s.begin), e = std::min(s.end, hi);
+    Eigen::Map<Eigen::VectorXd> ys(y + a, e - a);
     if (s.diagonal) {
       for (int i = a; i < e; ++i) y[i] /= L(i, i);
     } else {
-      Eigen::Map<Eigen::VectorXd> ys(y + a, e - a);
       L.block(a, a, e - a, e - a).triangularView<Eigen::Lower>().solveInPlace(ys);
+    }
+    // a leading block passes its part on to the border (skipped where y is zero on it: rows
+    // of other blocks, e.g. a contact's force bounds, leave the rest of y at zero)
+    if (s.begin < b && into_border && coupled_[k] && !ys.isZero(0.0)) {
+      Eigen::Map<Eigen::VectorXd> yb(y + b, nb);
+      yb.noalias() -= L.block(b, a, nb, e - a) * ys;
     }
   }
 }
 
 void Blocks::backward(const Eigen::Ref<const Eigen::MatrixXd>& L,
                       Eigen::Ref<Eigen::VectorXd> y) const {
-  for (const Segment& s : segs_) {
+  const int b = border_, nb = n_ - border_;
+  // the border first (its rows of L hold the coupling), then each leading block
+  for (int k = static_cast<int>(segs_.size()) - 1; k >= 0; --k) {
+    const Segment& s = segs_[k];
     const int len = s.end - s.begin;
+    if (s.begin < b && coupled_[k])
+      y.segment(s.begin, len).noalias() -= L.block(b, s.begin, nb, len).transpose() * y.tail(nb);
     if (s.diagonal)
       y.segment(s.begin, len).array() /= L.diagonal().segment(s.begin, len).array();
     else

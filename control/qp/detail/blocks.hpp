@@ -25,17 +25,26 @@ class Blocks {
   explicit Blocks(int max_n);
 
   /// Finds the finest contiguous block-diagonal partition of the symmetric S (n x n, lower
-  /// triangle read: S(i, j) == 0 exactly for i > j outside the blocks).
-  void find(const Eigen::Ref<const Eigen::MatrixXd>& S);
+  /// triangle read: S(i, j) == 0 exactly for i > j outside the blocks). With `tail` > 0 the
+  /// last `tail` indices are one dense border block that may be coupled to every other
+  /// (bordered block-diagonal, an arrowhead): the first n − tail are partitioned among
+  /// themselves, and their factor blocks stay free of fill, the coupling going into the
+  /// border's rows of L only.
+  void find(const Eigen::Ref<const Eigen::MatrixXd>& S, int tail = 0);
   /// One dense block [0, n): no structure assumed.
   void set_dense(int n);
 
-  /// End (exclusive) of the finest block holding index j (j + 1 in a diagonal run).
+  /// End (exclusive) of the finest block holding index j (j + 1 in a diagonal run; n for a
+  /// leading block coupled to the border: L⁻¹ carries it into the border).
   int block_end(int j) const { return end_[j]; }
   int segment_count() const { return static_cast<int>(segs_.size()); }
   const Segment& segment(int k) const { return segs_[k]; }
   /// Index of the segment holding j.
   int segment_of(int j) const { return seg_of_[j]; }
+  /// Start of the border block (n if there is none).
+  int border() const { return border_; }
+  /// Whether leading segment k has a non-zero coupling to the border.
+  bool coupled(int k) const { return coupled_[k] != 0; }
 
   /// In-place lower Cholesky of A (n x n, lower triangle read, zero outside the blocks), block
   /// by block. Returns -1 on success, else the index whose pivot was not positive.
@@ -49,6 +58,8 @@ class Blocks {
   std::vector<Segment> segs_;  // (≤ max_n)
   std::vector<int> end_;       // (max_n)
   std::vector<int> seg_of_;    // (max_n)
+  std::vector<char> coupled_;  // (≤ max_n) per segment: rows of the border non-zero
+  int n_ = 0, border_ = 0;
 };
 
 }  // namespace corniche::qp::detail

@@ -1,4 +1,5 @@
-// Tests of the block-diagonal path (detail/blocks): the partition found from H's zero pattern,
+// Tests of the block-diagonal path (detail/blocks): the partition found from H's zero pattern
+// (with or without a dense border: arrowhead Hessians),
 // the block factor and solves against Eigen's dense Cholesky, and the solver on block-diagonal
 // Hessians with rows confined to one block (the whole-body shape) against optima known by
 // construction and analytic ones.
@@ -167,6 +168,135 @@ TEST(Solver, BlockDiagonalHessiansMatchTheirConstructedOptimum) {
       ASSERT_EQ(again.status, Status::Optimal);
       EXPECT_EQ(again.iterations, 0);
       EXPECT_LT((s.x() - k.x).lpNorm<Eigen::Infinity>() / scale, 1e-8);
+    }
+  }
+}
+
+// Arrowhead SPD (bordered block diagonal) of size 14: leading [0, 4) dense, [4, 7) diagonal,
+// [7, 9) dense but not coupled to the border, border [9, 14) dense and coupled to [0, 7).
+Eigen::MatrixXd arrowhead_spd(std::mt19937& rng) {
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(14, 14);
+  S.block(0, 0, 4, 4) = testing::random_spd(4, 1e2, rng);
+  for (int i = 4; i < 7; ++i) S(i, i) = 0.5 + i;
+  S.block(7, 7, 2, 2) = testing::random_spd(2, 10, rng);
+  std::normal_distribution<double> nd;
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(5, 9);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 7; ++j) C(i, j) = nd(rng);
+  S.block(9, 0, 5, 9) = C;
+  S.block(0, 9, 9, 5) = C.transpose();
+  // border block = SPD + C B⁻¹ Cᵀ: S is then SPD (its Schur complement is the SPD part)
+  const Eigen::MatrixXd B = S.topLeftCorner(9, 9);
+  S.block(9, 9, 5, 5) = testing::random_spd(5, 1e2, rng) + C * B.llt().solve(C.transpose());
+  return S;
+}
+
+TEST(Blocks, BorderedFactorAndSolvesMatchTheDenseCholesky) {
+  std::mt19937 rng(8);
+  const Eigen::MatrixXd S = arrowhead_spd(rng);
+  Blocks b(14);
+  b.find(S);  // no border: the coupling makes it one dense block
+  ASSERT_EQ(b.segment_count(), 1);
+  b.find(S, 5);
+  ASSERT_EQ(b.segment_count(), 4);
+  expect_segment(b, 0, 0, 4, false);
+  expect_segment(b, 1, 4, 7, true);
+  expect_segment(b, 2, 7, 9, false);
+  expect_segment(b, 3, 9, 14, false);
+  EXPECT_EQ(b.border(), 9);
+  EXPECT_TRUE(b.coupled(0));
+  EXPECT_TRUE(b.coupled(1));
+  EXPECT_FALSE(b.coupled(2));
+  const int ends[14] = {14, 14, 14, 14, 14, 14, 14, 9, 9, 14, 14, 14, 14, 14};
+  for (int j = 0; j < 14; ++j) EXPECT_EQ(b.block_end(j), ends[j]) << "j = " << j;
+
+  Eigen::MatrixXd L = S;
+  ASSERT_EQ(b.cholesky(L), -1);
+  const Eigen::LLT<Eigen::MatrixXd> llt(S);
+  const Eigen::MatrixXd L_ref = llt.matrixL();  // no fill between the leading blocks
+  EXPECT_LT((Eigen::MatrixXd(L.triangularView<Eigen::Lower>()) - L_ref).norm(), 1e-12);
+
+  // rows starting in the diagonal run, in the uncoupled block, in the border
+  for (const int lo : {5, 7, 10}) {
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(14);
+    for (int i = lo; i < 14; i += 2) a[i] = 1.0 + 0.1 * i;
+    if (lo == 7) a.tail(7).setZero(), a[7] = 1.0, a[8] = -0.5;  // [7, 9) only
+    const int hi = b.block_end(lo == 7 ? 8 : 13);
+    const Eigen::VectorXd m_ref = L_ref.triangularView<Eigen::Lower>().solve(a);
+    Eigen::VectorXd m = a;
+    if (hi < 14) m.tail(14 - hi).setConstant(42.0);  // sentinel beyond the support
+    b.forward(L, m.data(), lo, hi);
+    EXPECT_LT((m.segment(lo, hi - lo) - m_ref.segment(lo, hi - lo)).norm(), 1e-12) << lo;
+    EXPECT_LT(m_ref.head(lo).norm() + m_ref.tail(14 - hi).norm(), 1e-300) << lo;
+    if (hi < 14) {
+      EXPECT_EQ(m[13], 42.0);
+    }
+  }
+  const Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(14, -1.0, 2.0);
+  Eigen::VectorXd z = y;
+  b.backward(L, z);
+  EXPECT_LT((z - L_ref.transpose().triangularView<Eigen::Upper>().solve(y)).norm(), 1e-12);
+
+  Eigen::MatrixXd bad = S;
+  bad(12, 12) = -1.0;  // a border pivot fails after the leading blocks
+  b.find(bad, 5);
+  EXPECT_EQ(b.cholesky(bad), 12);
+}
+
+// Whole-body shape with the forces first (the reduced QP's order): 3 x 3 force blocks, the
+// first half of them coupled to the trailing dense acceleration block, the rest not.
+void arrowhead_shape(Problem& p, int nacc, std::mt19937& rng) {
+  const int n = static_cast<int>(p.H.rows()), nf = n - nacc;
+  std::normal_distribution<double> nd;
+  p.H.setZero();
+  for (int c = 0; c + 3 <= nf; c += 3) p.H.block(c, c, 3, 3) = testing::random_spd(3, 10, rng);
+  for (int c = nf - nf % 3; c < nf; ++c) p.H(c, c) = 0.5;
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nacc, nf);
+  for (int j = 0; j < nf / 2; ++j)
+    for (int i = 0; i < nacc; ++i) C(i, j) = 0.3 * nd(rng);
+  p.H.block(nf, 0, nacc, nf) = C;
+  p.H.block(0, nf, nf, nacc) = C.transpose();
+  const Eigen::MatrixXd B = p.H.topLeftCorner(nf, nf);
+  p.H.bottomRightCorner(nacc, nacc) =
+      testing::random_spd(nacc, 1e2, rng) + C * B.llt().solve(C.transpose());
+  // contact-like rows on the accelerations only, force rows on one force point
+  std::uniform_int_distribution<int> point(0, nf / 3 - 1);
+  for (int i = 0; i < p.A.rows(); ++i) {
+    const Eigen::RowVectorXd row = p.A.row(i);
+    p.A.row(i).setZero();
+    if (i % 4 == 3)
+      p.A.row(i).tail(nacc) = row.tail(nacc);
+    else {
+      const int f = 3 * point(rng);
+      p.A.row(i).segment(f, 3) = row.segment(f, 3);
+    }
+  }
+  for (int i = 0; i < p.A_eq.rows(); ++i)
+    if (i % 3 != 0) p.A_eq.row(i).head(nf).setZero();
+}
+
+TEST(Solver, ArrowheadHessiansMatchTheirConstructedOptimumWithAndWithoutTheBorder) {
+  // the same problems solved with the border hint (bordered factor) and without (one dense
+  // block), alternating in one warm solver: both must reach the constructed optimum
+  std::mt19937 rng(21);
+  const Dimensions dims[] = {{100, 36, 60}, {60, 20, 40}};
+  for (const Dimensions& d : dims) {
+    Solver s(d);
+    const int nacc = d.n * 2 / 5;
+    for (int trial = 0; trial < 8; ++trial) {
+      testing::KnownQp k = testing::random_known_qp(
+          d, 1e2, 0.4, rng, [&](Problem& p) { arrowhead_shape(p, nacc, rng); });
+      k.problem.dense_tail = trial % 2 == 0 ? nacc : 0;
+      const Result r = s.solve(k.problem);
+      ASSERT_EQ(r.status, Status::Optimal)
+          << "n=" << d.n << " trial " << trial << ": " << r.message;
+      const double scale = 1.0 + k.x.lpNorm<Eigen::Infinity>();
+      EXPECT_LT((s.x() - k.x).lpNorm<Eigen::Infinity>() / scale, 1e-8) << "n=" << d.n;
+      EXPECT_LE(kkt_residuals(k.problem, s.x(), s.y_eq(), s.y_ineq(), s.y_bounds()).max(), 1e-9)
+          << "n=" << d.n << " trial " << trial;
+      const Result again = s.solve(k.problem, UpdateVectors);
+      ASSERT_EQ(again.status, Status::Optimal);
+      EXPECT_EQ(again.iterations, 0);
     }
   }
 }

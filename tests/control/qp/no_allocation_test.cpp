@@ -33,6 +33,11 @@ TEST(NoAllocation, SolveNeverAllocates) {
     k.problem.g *= 1.01;
     EXPECT_EQ(count_solve(s, k.problem, UpdateVectors, &st), 0) << "warm n=" << d.n;
     EXPECT_EQ(st, Status::Optimal);
+    // the bordered factor (Problem::dense_tail): a leading block of 2n/3 and its border
+    k.problem.dense_tail = d.n / 3;
+    k.problem.H(0, 0) *= 1.0 + 1e-12;  // a new H: refactorised
+    EXPECT_EQ(count_solve(s, k.problem, UpdateAll, &st), 0) << "bordered n=" << d.n;
+    EXPECT_EQ(st, Status::Optimal);
   }
   Problem bad({10, 0, 0});
   bad.H.setIdentity();
