@@ -154,11 +154,22 @@ int RobotContactSolver::add_side(btMultiBody& mb, int link, const btVector3& poi
     mb.setCompanionId(delta_velocity_index);
     m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + n);
   }
+  if (lean_) return -1;  // setup_row records the side; no Jacobian or response in m_data
   const int jac_index = m_data.m_jacobians.size();
   m_data.m_jacobians.resize(jac_index + n);
   m_data.m_deltaVelocitiesUnitImpulse.resize(jac_index + n);
   fill_side(mb, link, point, dir, &m_data.m_jacobians[jac_index],
             &m_data.m_deltaVelocitiesUnitImpulse[jac_index]);
+  if (&mb == robot_) {
+    // J = J_link^T w, with w as fill_side forms it (for the link-space iterations)
+    const std::size_t slot = static_cast<std::size_t>(jac_index / n);
+    if (records_.size() <= slot) records_.resize(slot + 1);
+    SideRecord& r = records_[slot];
+    const btVector3 a = (point - link_origin(mb, link)).cross(dir);
+    r.link = link;
+    const btScalar w[6] = {dir.x(), dir.y(), dir.z(), a.x(), a.y(), a.z()};
+    std::copy(w, w + 6, r.w);
+  }
   return jac_index;
 }
 
@@ -227,16 +238,43 @@ void RobotContactSolver::setup_row(btMultiBodySolverConstraint& c, const btVecto
                        : btVector3(0, 0, 0);
   }
 
+  // a lean robot side: w, and its link's block for the effective mass and the velocity
+  const bool lean_a = lean_ && mbA != nullptr, lean_b = lean_ && mbB != nullptr;
+  double lean_mass = 0, lean_vel = 0;
+  if (lean_a || lean_b) {
+    const int link = lean_a ? c.m_linkA : c.m_linkB;
+    btMultiBody& mb = lean_a ? *mbA : *mbB;
+    const btVector3 dir = lean_a ? normal : -normal;
+    const btVector3 point = lean_a ? pos1 : pos2;
+    const btVector3 arm = (point - link_origin(mb, link)).cross(dir);
+    SideRecord r;
+    r.link = link;
+    const btScalar w[6] = {dir.x(), dir.y(), dir.z(), arm.x(), arm.y(), arm.z()};
+    std::copy(w, w + 6, r.w);
+    lean_records_[friction ? 1 : 0].push_back(r);
+    const double* blk = link_block(mb, link);
+    for (int i = 0; i < 6; ++i) {
+      double gw = 0;
+      for (int j = 0; j < 6; ++j) gw += blk[i * 6 + j] * w[j];
+      lean_mass += w[i] * gw;
+      lean_vel += w[i] * blk[36 + i];
+    }
+  }
+
   // effective mass along the row: J M^-1 J^T on each side (+ cfm)
   btScalar denom0 = 0, denom1 = 0;
-  if (mbA != nullptr) {
+  if (lean_a) {
+    denom0 = lean_mass;
+  } else if (mbA != nullptr) {
     const btScalar* j = &m_data.m_jacobians[c.m_jacAindex];
     const btScalar* l = &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
     for (int i = 0; i < ndofA; ++i) denom0 += j[i] * l[i];
   } else if (rb0 != nullptr) {
     denom0 = rb0->getInvMass() + normal.dot(c.m_angularComponentA.cross(rel_pos1));
   }
-  if (mbB != nullptr) {
+  if (lean_b) {
+    denom1 = lean_mass;
+  } else if (mbB != nullptr) {
     const btScalar* j = &m_data.m_jacobians[c.m_jacBindex];
     const btScalar* l = &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex];
     for (int i = 0; i < ndofB; ++i) denom1 += j[i] * l[i];
@@ -254,7 +292,9 @@ void RobotContactSolver::setup_row(btMultiBodySolverConstraint& c, const btVecto
 
   // relative velocity along the row before the solve (rigid sides include this step's forces)
   btScalar rel_vel = 0;
-  if (mbA != nullptr) {
+  if (lean_a) {
+    rel_vel += lean_vel;
+  } else if (mbA != nullptr) {
     const btScalar* j = &m_data.m_jacobians[c.m_jacAindex];
     for (int i = 0; i < ndofA; ++i) rel_vel += mbA->getVelocityVector()[i] * j[i];
   } else if (rb0 != nullptr) {
@@ -263,7 +303,9 @@ void RobotContactSolver::setup_row(btMultiBodySolverConstraint& c, const btVecto
                 rb0->getTotalForce() * rb0->getInvMass() * dt)
                    .dot(c.m_contactNormal1);
   }
-  if (mbB != nullptr) {
+  if (lean_b) {
+    rel_vel += lean_vel;
+  } else if (mbB != nullptr) {
     const btScalar* j = &m_data.m_jacobians[c.m_jacBindex];
     for (int i = 0; i < ndofB; ++i) rel_vel += mbB->getVelocityVector()[i] * j[i];
   } else if (rb1 != nullptr) {
@@ -299,7 +341,9 @@ void RobotContactSolver::setup_row(btMultiBodySolverConstraint& c, const btVecto
                                                        info.m_articulatedWarmstartingFactor);
     c.m_appliedImpulse = impulse;
     if (impulse != 0) {
-      if (mbA != nullptr) {
+      // a lean side's share reaches s and deltaV from the link-space iterations
+      if (lean_a) {
+      } else if (mbA != nullptr) {
         btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
         mbA->applyDeltaVeeMultiDof2(dv, impulse);
         applyDeltaVee(dv, impulse, c.m_deltaVelAindex, ndofA);
@@ -308,7 +352,8 @@ void RobotContactSolver::setup_row(btMultiBodySolverConstraint& c, const btVecto
             c.m_contactNormal1 * bodyA->internalGetInvMass() * rb0->getLinearFactor(),
             c.m_angularComponentA, impulse);
       }
-      if (mbB != nullptr) {
+      if (lean_b) {
+      } else if (mbB != nullptr) {
         btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex];
         mbB->applyDeltaVeeMultiDof2(dv, impulse);
         applyDeltaVee(dv, impulse, c.m_deltaVelBindex, ndofB);
@@ -389,6 +434,7 @@ void RobotContactSolver::convert_multibody_constraints(const btContactSolverInfo
     btMultiBodyConstraint* con = m_tmpMultiBodyConstraints[i];
     auto* limits = dynamic_cast<JointLimitRows*>(con);
     if (limits != nullptr) {
+      limits_ = limits;
       btMultiBody& mb = *con->getMultiBodyA();
       if (robot_ == nullptr) robot_ = &mb;  // no contact yet: the limits' body is the robot
       limits->set_inertia(&mb == robot_ && ensure_inertia(mb) ? &inertia_ : nullptr);
@@ -419,12 +465,58 @@ void RobotContactSolver::convert_multibody_constraints(const btContactSolverInfo
   }
 }
 
+bool RobotContactSolver::lean_step(btPersistentManifold** manifolds, int count) {
+  if (!link_space_ || robot_ == nullptr) return false;
+  for (int i = 0; i < count; ++i) {
+    int la = -1, lb = -1;
+    const bool mb = multibody_of(manifolds[i]->getBody0(), la) != nullptr ||
+                    multibody_of(manifolds[i]->getBody1(), lb) != nullptr;
+    if (mb && !handled_here(*manifolds[i])) return false;
+  }
+  for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
+    btMultiBodyConstraint* c = m_tmpMultiBodyConstraints[i];
+    if (dynamic_cast<const JointLimitRows*>(c) == nullptr || c->getMultiBodyA() != robot_ ||
+        c->getMultiBodyB() != nullptr)
+      return false;
+  }
+  return ensure_inertia(*robot_);
+}
+
+const double* RobotContactSolver::link_block(btMultiBody& mb, int link) {
+  const std::size_t bodies = static_cast<std::size_t>(mb.getNumLinks()) + 1;
+  if (link_block_stamp_.size() != bodies) {
+    link_block_stamp_.assign(bodies, -1);
+    link_blocks_.assign(bodies * 42, 0.0);
+  }
+  double* out = &link_blocks_[static_cast<std::size_t>(link + 1) * 42];
+  if (link_block_stamp_[link + 1] == stamp_) return out;
+  link_block_stamp_[link + 1] = stamp_;
+  const int n = mb.getNumDofs() + 6;
+  const double* B = basis(mb, link);  // J_L (6 x n), then M^-1 J_L^T (6 x n)
+  const double* u = mb.getVelocityVector();
+  for (int i = 0; i < 6; ++i) {
+    double v = 0;
+    for (int q = 0; q < n; ++q) v += B[i * n + q] * u[q];
+    out[36 + i] = v;
+    for (int j = 0; j < 6; ++j) {
+      double g = 0;
+      for (int q = 0; q < n; ++q) g += B[i * n + q] * B[(6 + j) * n + q];
+      out[i * 6 + j] = g;
+    }
+  }
+  return out;
+}
+
 void RobotContactSolver::convertContacts(btPersistentManifold** manifolds, int count,
                                          const btContactSolverInfo& info) {
   ++stamp_;
   basis_links_ = 0;
   solves_ = 0;
+  records_.clear();
+  lean_records_[0].clear();
+  lean_records_[1].clear();
   count_points(manifolds, count);
+  lean_ = lean_step(manifolds, count);
   for (int i = 0; i < count; ++i) {
     btPersistentManifold* m = manifolds[i];
     int la = -1, lb = -1;

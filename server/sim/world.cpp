@@ -142,7 +142,7 @@ struct World::Impl {
     if (opt.skip_far_plane_pairs) dispatcher->setNearCallback(&skip_far_plane_pairs);
     broadphase = std::make_unique<btDbvtBroadphase>();
     if (opt.shared_contact_basis)
-      solver = std::make_unique<RobotContactSolver>();
+      solver = std::make_unique<RobotContactSolver>(3, opt.link_space_iterations);
     else
       solver = std::make_unique<btMultiBodyConstraintSolver>();
     world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
@@ -330,6 +330,7 @@ StepStats World::last_step_stats() const {
   if (const auto* s = dynamic_cast<const RobotContactSolver*>(impl_->solver.get())) {
     st.constraint_rows = s->constraint_rows();
     st.contact_solves = s->contact_solves();
+    st.link_space = s->link_space_size();
   }
   st.solver_iterations = impl_->solver->m_analyticsData.m_numIterationsUsed;
   return st;

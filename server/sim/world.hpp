@@ -44,6 +44,11 @@ struct WorldOptions {
   /// (contact_solver.hpp: same rows as Bullet's, fewer articulated-body solves); false = the
   /// stock btMultiBodyConstraintSolver (kept as the reference in tests and benchmarks).
   bool shared_contact_basis = true;
+  /// With shared_contact_basis: the sequential-impulse iterations in link space (contact_solver
+  /// .hpp: k numbers per row update instead of 3 (ndof + 6), the same rows, order and
+  /// projections, so Bullet's impulses up to rounding; lean contact rows); false = Bullet's
+  /// loop over du (kept as the reference in tests and benchmarks).
+  bool link_space_iterations = true;
   /// Skip the narrow phase of bodies far above a plane (near_phase.hpp: same contacts).
   bool skip_far_plane_pairs = true;
 };
@@ -98,6 +103,7 @@ struct StepStats {
   int constraint_rows = 0;    ///< joint-limit rows (-1: stock solver, not known)
   int contact_solves = -1;    ///< articulated-body solves for contact rows (-1: stock solver)
   int solver_iterations = 0;  ///< sequential-impulse iterations used
+  int link_space = -1;        ///< link-space size of the iterations (0: Bullet's loop; -1 stock)
 };
 
 class World {

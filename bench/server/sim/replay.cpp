@@ -132,6 +132,8 @@ bool set_option(sim::WorldOptions& o, const std::string& kv) {
     o.shared_contact_basis = v != 0;
   else if (k == "skip_far_plane_pairs")
     o.skip_far_plane_pairs = v != 0;
+  else if (k == "link_space_iterations")
+    o.link_space_iterations = v != 0;
   else if (k == "limit_rows")
     o.limit_rows = v != 0;
   else
@@ -168,7 +170,7 @@ int play(const std::string& scene_arg, const std::string& file, int argc, char**
   const long n = max_steps >= 0 ? std::min(max_steps, rec.steps()) : rec.steps();
   Eigen::VectorXd a(rec.nj), b(rec.nj), c(rec.nj);
   std::vector<double> us;
-  double manifolds = 0, points = 0, iterations = 0, solves = 0;
+  double manifolds = 0, points = 0, iterations = 0, solves = 0, link_space = 0;
   double window_t0 = 0, window_points = 0, window_iterations = 0;
   std::vector<sim::LinkTouch> step_touches;
   struct Worst {
@@ -192,6 +194,7 @@ int play(const std::string& scene_arg, const std::string& file, int argc, char**
         points += st.contact_points;
         iterations += st.solver_iterations;
         solves += st.contact_solves;
+        link_space += st.link_space;
         if (touches) {
           w.link_touches(step_touches);
           for (const sim::LinkTouch& t : step_touches) {
@@ -232,9 +235,10 @@ int play(const std::string& scene_arg, const std::string& file, int argc, char**
   const double dn = static_cast<double>(std::max(1L, n));
   std::printf(
       "played %ld steps: median %.1f us/step over %d (min %.1f max %.1f), state hash %016llx; "
-      "per step: %.1f manifolds, %.1f points, %.2f iterations, %.1f contact solves\n",
+      "per step: %.1f manifolds, %.1f points, %.2f iterations, %.1f contact solves, link space "
+      "%.1f\n",
       n, us[us.size() / 2], reps, us.front(), us.back(), static_cast<unsigned long long>(hash),
-      manifolds / dn, points / dn, iterations / dn, solves / dn);
+      manifolds / dn, points / dn, iterations / dn, solves / dn, link_space / dn);
   return 0;
 }
 

@@ -15,3 +15,4 @@ corniche_add_test(NAME sim_object_wrench_test SOURCES object_wrench_test.cpp LIB
 corniche_add_test(NAME sim_joint_space_inertia_test SOURCES joint_space_inertia_test.cpp
   LIBS corniche_sim LABELS unit)
 corniche_add_test(NAME sim_link_touch_test SOURCES link_touch_test.cpp LIBS corniche_sim LABELS unit)
+corniche_add_test(NAME sim_link_space_test SOURCES link_space_test.cpp LIBS corniche_sim LABELS unit)

@@ -13,40 +13,6 @@
 namespace corniche::sim {
 namespace {
 
-struct Gap {
-  double q = 0.0, v = 0.0, force = 0.0, object = 0.0;
-};
-
-// Runs `steps` (with `tap`, the right leg flexes at hip and knee with a 0.4 s period: the right
-// sole leaves and touches the floor) and returns the largest differences between the two.
-Gap compare(World& a, World& b, int steps, bool tap) {
-  const model::Model& m = a.robot().model;
-  const int hip = m.jointId("r_hip_pitch"), knee = m.jointId("r_knee");
-  const Eigen::VectorXd q0 = a.initial_q().tail(m.nj);
-  Eigen::VectorXd q_ref = q0, v_ref = Eigen::VectorXd::Zero(m.nj);
-  Gap g;
-  for (int k = 0; k < steps; ++k) {
-    const double s = !tap ? 0.0 : std::max(0.0, std::sin(2.0 * M_PI * 1e-3 * k / 0.4));
-    q_ref[hip] = q0[hip] - 0.15 * s;
-    q_ref[knee] = q0[knee] + 0.3 * s;
-    a.set_position_targets(q_ref, v_ref);
-    b.set_position_targets(q_ref, v_ref);
-    a.step();
-    b.step();
-    g.q = std::max(g.q, (a.q() - b.q()).cwiseAbs().maxCoeff());
-    g.v = std::max(g.v, (a.v() - b.v()).cwiseAbs().maxCoeff());
-    for (std::size_t c = 0; c < a.contacts().size(); ++c)
-      g.force = std::max(g.force,
-                         (a.contacts()[c].wrench - b.contacts()[c].wrench).cwiseAbs().maxCoeff());
-    for (std::size_t o = 0; o < a.objects().size(); ++o)
-      g.object =
-          std::max(g.object, (a.objects()[o].pose.translation() - b.objects()[o].pose.translation())
-                                 .cwiseAbs()
-                                 .maxCoeff());
-  }
-  return g;
-}
-
 TEST(SimContactSolver, SameTrajectoryAsBulletsSolverWhileAFootTaps) {
   WorldOptions shared, stock;
   stock.shared_contact_basis = false;
@@ -54,7 +20,7 @@ TEST(SimContactSolver, SameTrajectoryAsBulletsSolverWhileAFootTaps) {
   stock.limit_rows = false;
   World a(testing::mistral(), testing::flat_floor(), shared);
   World b(testing::mistral(), testing::flat_floor(), stock);
-  const Gap g = compare(a, b, 1200, true);  // three lift-offs and landings
+  const testing::RunGap g = testing::run_both(a, b, 1200, true);  // three lift-offs and landings
   EXPECT_LT(g.q, 1e-9);
   EXPECT_LT(g.v, 1e-7);
   EXPECT_LT(g.force, 1e-5);  // N or N m, of ~290 N per sole
@@ -78,7 +44,7 @@ objects:
   stock.limit_rows = false;
   World a(testing::mistral(), s, shared);
   World b(testing::mistral(), s, stock);
-  const Gap g = compare(a, b, 800, false);
+  const testing::RunGap g = testing::run_both(a, b, 800, false);
   EXPECT_LT(g.q, 1e-9);
   EXPECT_LT(g.v, 1e-7);
   EXPECT_LT(g.force, 1e-5);
@@ -123,7 +89,7 @@ TEST(SimContactSolver, WarmStartConvergesToTheColdStartSolution) {
   warm.warm_start = 1.0;
   World a(testing::mistral(), testing::flat_floor(), warm);
   World b(testing::mistral(), testing::flat_floor(), cold);
-  const Gap g = compare(a, b, 1200, true);
+  const testing::RunGap g = testing::run_both(a, b, 1200, true);
   EXPECT_LT(g.q, 1e-4);     // rad or m, over three lift-offs and landings
   EXPECT_LT(g.force, 5.0);  // N, of ~290 N per sole
 }
@@ -140,7 +106,7 @@ objects:
   all.skip_far_plane_pairs = false;
   World a(testing::mistral(), s, skip);
   World b(testing::mistral(), s, all);
-  const Gap g = compare(a, b, 1200, true);
+  const testing::RunGap g = testing::run_both(a, b, 1200, true);
   EXPECT_EQ(g.q, 0.0);
   EXPECT_EQ(g.v, 0.0);
   EXPECT_EQ(g.force, 0.0);

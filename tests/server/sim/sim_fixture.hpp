@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -58,6 +59,44 @@ inline Eigen::VectorXd random_q(const model::Model& m, std::mt19937& rng) {
     q[7 + j] = lo + (hi - lo) * 0.5 * (1.0 + u(rng));
   }
   return q;
+}
+
+/// The largest differences between two runs of one scene (run_both).
+struct RunGap {
+  double q = 0.0, v = 0.0, force = 0.0, object = 0.0;  // rad or m, rad/s or m/s, N or N m, m
+};
+
+/// Steps both worlds `steps` times with the same PD targets (`targets` (nj), default the
+/// initial joints; with `tap` the right hip and knee flex with a 0.4 s period, so the right
+/// sole leaves and touches the floor) and returns the largest differences of q, v, the
+/// surfaces' wrenches and the objects' positions.
+inline RunGap run_both(World& a, World& b, int steps, bool tap,
+                       const Eigen::VectorXd* targets = nullptr) {
+  const model::Model& m = a.robot().model;
+  const int hip = m.jointId("r_hip_pitch"), knee = m.jointId("r_knee");
+  const Eigen::VectorXd q0 = targets != nullptr ? *targets : a.initial_q().tail(m.nj);
+  Eigen::VectorXd q_ref = q0, v_ref = Eigen::VectorXd::Zero(m.nj);
+  RunGap g;
+  for (int k = 0; k < steps; ++k) {
+    const double s = !tap ? 0.0 : std::max(0.0, std::sin(2.0 * M_PI * 1e-3 * k / 0.4));
+    q_ref[hip] = q0[hip] - 0.15 * s;
+    q_ref[knee] = q0[knee] + 0.3 * s;
+    a.set_position_targets(q_ref, v_ref);
+    b.set_position_targets(q_ref, v_ref);
+    a.step();
+    b.step();
+    g.q = std::max(g.q, (a.q() - b.q()).cwiseAbs().maxCoeff());
+    g.v = std::max(g.v, (a.v() - b.v()).cwiseAbs().maxCoeff());
+    for (std::size_t c = 0; c < a.contacts().size(); ++c)
+      g.force = std::max(g.force,
+                         (a.contacts()[c].wrench - b.contacts()[c].wrench).cwiseAbs().maxCoeff());
+    for (std::size_t o = 0; o < a.objects().size(); ++o)
+      g.object =
+          std::max(g.object, (a.objects()[o].pose.translation() - b.objects()[o].pose.translation())
+                                 .cwiseAbs()
+                                 .maxCoeff());
+  }
+  return g;
 }
 
 }  // namespace corniche::sim::testing
