@@ -37,12 +37,15 @@ struct TaskWeights {
   /// the target posture with the CoM plan's progress (2: 4.9 s; 0.2: 28.4 s), because the plan
   /// never reaches the postures' CoMs sideways. What works on Mistral: the posture off the limbs
   /// that carry a contact or target (TaskGains::posture_on_contact_limbs false) and L regulated
-  /// to zero (momentum_from_plan false): with 2 and every other weight of the paper, flat 0.7 mm,
-  /// flat_long 1.3 mm, corniche 0.8 mm, carry 1.8 mm CoM RMS at the defaults, and flat 0.7,
-  /// flat_long 1.2, corniche 0.8, carry 1.7 mm at 1 kHz eq. (18) (closed_loop::run). Tracking the
-  /// preview's L instead, the base pitches 0.3-0.5 rad (chest pitch on its limit) and flat_long
-  /// falls at 30.5 s. The default stays 0.2 because JVRC-1 flat does not pass with that
-  /// combination: it falls at 2.85 s (posture 1: 3.7 s, 0.5: 4.8 s; 0.2 completes, 1.1 mm).
+  /// to zero (momentum_from_plan false): with 2 and every other weight of the paper, all complete,
+  /// CoM RMS flat 0.7 mm, flat_long 1.4 mm, corniche 0.8 mm, carry 1.5 mm at the defaults, and
+  /// flat 0.7, flat_long 1.3, corniche 0.8, carry 1.4 mm at 1 kHz eq. (18) (closed_loop::run at
+  /// 79f5ac5; the controller file: weights.posture 2, gains.posture_on_contact_limbs false,
+  /// gains.momentum_from_plan false). Tracking the preview's L instead, the base pitches 0.3-0.5
+  /// rad (chest pitch on its limit) and flat_long falls at 30.5 s. The default stays 0.2 because
+  /// JVRC-1 flat does not pass with that combination: it falls at 2.8 s (base under 0.4 m; at
+  /// posture 1: 3.1 s, 0.5: 4.1 s; 0.2 with the same two gains completes, 1.0 mm), with its
+  /// legs already free of the posture: what its upper-body posture at 2 fights is not measured.
   /// Earlier gains with the posture on every joint (eq. (18), 1 kHz): kp 1 / kd 2 (mc_rtc's
   /// stiffness) falls at 7.65 s, kp 1 / kd 0.2 at 10.35 s, kp 0.25 / kd 1 at 7.9 s.
   double posture = 0.2;
