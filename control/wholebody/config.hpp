@@ -45,7 +45,11 @@ struct TaskWeights {
   /// rad (chest pitch on its limit) and flat_long falls at 30.5 s. The default stays 0.2 because
   /// JVRC-1 flat does not pass with that combination: it falls at 2.8 s (base under 0.4 m; at
   /// posture 1: 3.1 s, 0.5: 4.1 s; 0.2 with the same two gains completes, 1.0 mm), with its
-  /// legs already free of the posture: what its upper-body posture at 2 fights is not measured.
+  /// legs already free of the posture. Measured there (per-step trace): the upper-body posture
+  /// errors stay under 0.1 rad, but the CoM sinks below the plan at the end of every single
+  /// support (z error 3, 4, 5, then 13 mm at 0.9, 1.7, 2.6, 2.7 s; at 0.2 under 1 mm but 2.8 mm
+  /// at 0.9 s) until the base is under 0.4 m; why the CoM z task (20) loses to a posture of 2
+  /// there (torque limits of its knees suspected) is not measured.
   /// Earlier gains with the posture on every joint (eq. (18), 1 kHz): kp 1 / kd 2 (mc_rtc's
   /// stiffness) falls at 7.65 s, kp 1 / kd 0.2 at 10.35 s, kp 0.25 / kd 1 at 7.9 s.
   double posture = 0.2;
