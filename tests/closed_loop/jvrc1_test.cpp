@@ -30,8 +30,14 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
 // the preferred-axis reference headed for the last stance ~70 s away, i.e. restarted from the
 // measured height at every replan. preview::Settings::axis_goal = Window (the default since
 // 13 Dec: the CoM reference path at the window's end, tests/control/preview/axis_goal_test.cpp)
-// is the preview's fix; not yet seen on this run, which now falls in the first palm swing (at
-// kp 100 / kd 20 too, 6.3 s, the stale waypoint above) before it reaches the shuffle.
+// is the preview's fix. On a HEAD copy with (a) the swing rebuilt from the actual position,
+// (b) stance_machine's kAboveDepth 0.12 -> 0 (the palm starts only 0.03-0.07 m under the plank's
+// top, so eq. (16)'s ~3 cm lift dragged the hand onto the plank 0.15-0.2 m short: wrist link
+// 44-65 N on it, soles' CoP on the heel edge, fall at 7.0 s) and (c) the plank from x 0.92 with
+// the first two palm placements 5 cm further (1.0, 0.98), the run goes to 43.2 s (stance 64->65,
+// single support on the ridge, CoM drifting to y -0.094, QP infeasible, then the base falls)
+// with the CoM at 0.878-0.884 m at 41-42 s: the height no longer sinks. (a), (b) are asked of
+// stance_machine's owner (coord/requests.md); (c) is not committed (only measured with them).
 TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));
