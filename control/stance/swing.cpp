@@ -22,7 +22,7 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& v, const Eigen::Vector3d& u
 SwingTrajectory::SwingTrajectory(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                  const Eigen::Vector3d& up, double t0, double t1,
                                  const SwingParameters& params)
-    : t0_(t0), t1_(std::max(t1, t0 + 1e-6)), start_(p0), target_(p1) {
+    : t0_(t0), t1_(std::max(t1, t0 + 1e-6)), start_(p0), target_(p1), up_(up), params_(params) {
   const Eigen::Vector3d v = p1 - p0;
   waypoint_ = p0 + params.d_parallel * v +
               params.d_perp * perpendicular(v, up, params.literal_cross_product);
@@ -68,6 +68,14 @@ void SwingTrajectory::replan(const Eigen::Vector3d& p_actual, double t) {
   // c2 h² + c3 h³ = d ; 2 c2 h + 3 c3 h² = −v_a
   c_[3] = (-2.0 * d - v_a * h) / (h * h * h);
   c_[2] = (d - c_[3] * h * h * h) / (h * h);
+}
+
+void SwingTrajectory::restart(const Eigen::Vector3d& p_actual, double t) {
+  if (t >= t1_) {
+    replan(p_actual, t);
+    return;
+  }
+  *this = SwingTrajectory(p_actual, target_, up_, std::max(t, t0_), t1_, params_);
 }
 
 Eigen::Vector3d SwingTrajectory::position(double t) const {

@@ -38,6 +38,12 @@ class SwingTrajectory {
   /// Recomputes the remaining trajectory from the link's actual position at time t: through the
   /// waypoint if it is still ahead, else a Hermite cubic matching the nominal velocity at t.
   void replan(const Eigen::Vector3d& p_actual, double t);
+  /// Eq. (16) again from the link's actual position at time t: a new waypoint between it and the
+  /// target, with the same target, approach direction, parameters and arrival time (III-B: the
+  /// starting point "depends on the actual position of the robot"). For a transition's start,
+  /// where the planned start (the link's last contact pose, or its place in the initial posture
+  /// for a link that was never in contact) can be far from the link. Holds the target at t ≥ t1.
+  void restart(const Eigen::Vector3d& p_actual, double t);
 
   Eigen::Vector3d position(double t) const;      ///< (3) m, clamped outside [t0, t1]
   Eigen::Vector3d velocity(double t) const;      ///< (3) m/s, zero outside [t0, t1]
@@ -62,6 +68,8 @@ class SwingTrajectory {
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d waypoint_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();
+  SwingParameters params_;
 
   void fit_through_waypoint(const Eigen::Vector3d& p_start, double t_start);
 };

@@ -170,8 +170,9 @@ void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
       swing_ = stance::SwingTrajectory(above_[2], c.position(), c.normal(), descent_start_, t_end);
       rotation_end_ = descent_start_;
     } else if (tr.swing) {
+      // eq. (16) from where the link is, not from where the plan assumed it would be
       swing_ = *tr.swing;
-      swing_.replan(p, std::max(t, swing_.start_time()));
+      swing_.restart(p, t);
       swing_goal_ = swing_.target();
       rotation_end_ = swing_.end_time();
     } else {

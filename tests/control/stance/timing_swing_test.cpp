@@ -1,6 +1,7 @@
 // Eq. (17) against hand-computed values; eq. (16) swing against its defining conditions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/stance/swing.hpp"
@@ -83,6 +84,48 @@ TEST(Swing, ReplanFromActualPositionKeepsTargetAndArrivalTime) {
   EXPECT_LT((s.velocity(0.6) - v_before).norm(), 1e-9);
   EXPECT_LT((s.position(1.0) - p1).norm(), 1e-12);
   EXPECT_LT(s.velocity(1.0).norm(), 1e-12);
+}
+
+// A restart is eq. (16) from the actual point: its waypoint is the one the paper's formula gives
+// for (actual, target), unlike a replan, which keeps the planned waypoint.
+TEST(Swing, RestartRecomputesTheWaypointFromTheActualPosition) {
+  const Eigen::Vector3d planned_start(0.17, 0.31, 0.90), target(0.95, 0.38, 1.0);
+  const Eigen::Vector3d up(0, 0, 1), actual(0.75, 0.35, 0.95);
+  SwingParameters params;
+  params.d_parallel = 0.2;
+  params.d_perp = 0.3;
+  SwingTrajectory s(planned_start, target, up, 5.0, 6.5, params);
+  s.restart(actual, 5.2);
+  const Eigen::Vector3d v = target - actual;
+  const Eigen::Vector3d expected_wp = actual + 0.2 * v + 0.3 * perpendicular(v, up, false);
+  EXPECT_LT((s.waypoint() - expected_wp).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(s.start_time(), 5.2);
+  EXPECT_DOUBLE_EQ(s.end_time(), 6.5);
+  EXPECT_LT((s.position(5.2) - actual).norm(), 1e-12);
+  EXPECT_LT((s.position(s.waypoint_time()) - expected_wp).norm(), 1e-12);
+  EXPECT_LT((s.position(6.5) - target).norm(), 1e-12);
+  EXPECT_LT(s.velocity(6.5).norm(), 1e-12);
+  // the hand goes from where it is toward the target: at most the few mm behind it that the
+  // lift direction's backward tilt gives, where a replan returns through the planned waypoint,
+  // 0.5 m behind
+  SwingTrajectory replanned(planned_start, target, up, 5.0, 6.5, params);
+  replanned.replan(actual, 5.2);
+  double min_restart = actual.x(), min_replan = actual.x();
+  for (double t = 5.2; t <= 6.5; t += 0.01) {
+    min_restart = std::min(min_restart, s.position(t).x());
+    min_replan = std::min(min_replan, replanned.position(t).x());
+  }
+  EXPECT_GT(min_restart, actual.x() - 0.01);
+  EXPECT_LT(min_replan, actual.x() - 0.4);
+  // before the planned start the restart begins at the planned start time
+  SwingTrajectory early(planned_start, target, up, 5.0, 6.5);
+  early.restart(actual, 4.0);
+  EXPECT_DOUBLE_EQ(early.start_time(), 5.0);
+  EXPECT_LT((early.position(5.0) - actual).norm(), 1e-12);
+  // past the arrival time it holds the target
+  SwingTrajectory late(planned_start, target, up, 5.0, 6.5);
+  late.restart(actual, 7.0);
+  EXPECT_LT((late.position(7.0) - target).norm(), 1e-12);
 }
 
 }  // namespace
