@@ -45,4 +45,6 @@ steps:
   - wait: {state: "step >= 1000", timeout: 60}
   - command: {kind: pause}
   - wait: {event: paused, timeout: 10}
+  # the event and the state are two topics: the paused state sample may arrive after the event
+  - wait: {state: "paused == true", timeout: 10}
   - expect: {state: "paused == true and fallen == false"}

@@ -2,7 +2,10 @@
 // kinematics, and YAML validation errors that name the key.
 #include "control/model/robot_description.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
+#include <string>
 
 #include "control/model/center_of_mass.hpp"
 #include "control/model/jacobian.hpp"
@@ -168,7 +171,11 @@ fs::path writeVariant(const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  const fs::path p = fs::temp_directory_path() / "corniche_bad_robot" / "bad.yaml";
+  // one folder per test and process: ctest runs these tests in parallel, each its own process
+  const std::string folder = std::string("corniche_bad_robot_") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                             std::to_string(::getpid());
+  const fs::path p = fs::temp_directory_path() / folder / "bad.yaml";
   fs::create_directories(p.parent_path());
   fs::copy_file(fs::path(mistralYaml()).parent_path() / "mistral.urdf",
                 p.parent_path() / "mistral.urdf", fs::copy_options::overwrite_existing);

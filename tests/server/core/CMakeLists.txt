@@ -72,6 +72,10 @@ if(TARGET corniche-server)
     ARGS -DLZ_CSV=${CMAKE_CURRENT_BINARY_DIR}/carry_lz.csv)
   # the long flat walk (10 m in 0.25 m steps, 44 s of simulated time)
   corniche_add_until_done(flat_long SCENE assets/scenes/flat_long.yaml DOMAIN 79)
+  # ... and with the paper's posture weight (assets/controller/paper_posture.yaml), which made
+  # it fall at 3.1 s with the posture task on every joint
+  corniche_add_until_done(flat_long_paper_posture SCENE assets/scenes/flat_long.yaml DOMAIN 83
+    ARGS -DCONTROLLER=assets/controller/paper_posture.yaml)
 
   # --controller FILE / --print-controller-config errors, round trip and journal replay
   add_test(NAME server_core_controller_file
