@@ -3,7 +3,8 @@
 (tests/control/model/data/jvrc1.yaml), through generate.carry()'s keyword parameters. Run
 `python3 generate_jvrc1_carry.py` in this folder.
 
-pedestal_setback, box_width and palm_pitch are not generate.py parameters: they edit its output.
+pedestal_setback, box_width, box_depth, palm_from_back and palm_pitch are not generate.py
+parameters: they edit its output.
 Measured in closed loop (13 Dec, default ControllerConfig, tests/closed_loop/jvrc1_carry_test):
 - Pedestal: JVRC-1 crouches to a 0.75 m CoM for the two-handed grasp (knees 1.5 rad, knee axes
   at x 0.19-0.25) and its knees pressed the pedestal's front face (x 0.24): the soles carried
@@ -18,6 +19,27 @@ Measured in closed loop (13 Dec, default ControllerConfig, tests/closed_loop/jvr
   one (0.36, 0.42: the shoulders are 0.48 m apart, Mistral's 0.40) or palms pitched 0.2-0.5 rad
   (from 0.7 some stance is unreachable) did not move the falls (2.7-3.2 s without the setback,
   6.5-6.9 s with it); at 1.025 m the hanging right hand is pushed into the pedestal.
+Measured again on 13 Dec 18:00 (postures torque-limited and loaded since a542ef5; each stance's
+posture and the box's pose every 0.1 s printed from the controller):
+- Box height: at 0.825 the grasp posture crouches to a 0.74 m CoM (knees 1.52 rad) and every
+  carried stance to 0.815 m (knees 1.1, WAIST_P on its limit -0.47), its single supports at the
+  0.85 torque share. With the forearms horizontal (no wrist pitch) and JVRC-1's shoulders at
+  z 1.35, the box's centre at 0.925 (carried at 1.025) gives carried CoMs of 0.885-0.889 m,
+  knees 0.6-0.7 rad, single-support static torques 0.64-0.74 tau_max (none torque-limited).
+- Box depth and grasp place: JVRC-1's hand touches the box only with its locked thumb (1 cm proud
+  of the palm, its face 0.075-0.165 m along the fingers from the wrist), at one or two points,
+  so only the box's centre under the thumbs keeps it from turning about the line between them.
+  Mistral's 0.3 m box with the palms 0.045 from its back face has its centre 6 cm ahead of the
+  thumbs: it pitched 0.6 rad in the lift and slid 4 cm down the palms. Grasped at its centre it
+  stays level, but the forearm (L/R_ELBOW_P_S, elbow to wrist, thicker than the hand) then lies
+  beside the box's back corner and touches it (47-630 N, 5.6-8.0 s). A box 0.18 m deep with the
+  palm frames 0.05 m from its back face (the wrists 0.03 m behind it) puts its centre within
+  1 cm of the thumbs: level through the lift (0.06 rad). With the committed palm frames (inside
+  the thumb) the thumbs still touch at one point each from the first single support and the box
+  turns there (6.2 s); with the palm frames on the thumb's face (requests.md, jvrc-corniche) it
+  is carried to 21 s (jvrc1_carry_test.cpp).
+- Pedestal width 0.2 (Mistral's; its front face still set back 0.08): 10.5 s against 6.8 s at
+  0.28 with the 0.18 m box.
 """
 import os
 
@@ -28,17 +50,21 @@ from generate_jvrc1 import BASE, HERE, ROBOT, generate
 PALM_PITCH = 0.0
 # Box centre on its pedestal (Mistral's 0.34 / 0.825) and its width between the palms (y; JVRC-1's
 # shoulders are 0.48 m apart, Mistral's 0.40).
-BOX_X = 0.34
-BOX_Z = 0.825
+BOX_X = 0.32
+BOX_Z = 0.925
 BOX_WIDTH = 0.3
+# The box's depth (x; Mistral's 0.3) and its palm contacts' distance from its face towards the
+# robot (generate.py: 0.045), m: see above.
+BOX_DEPTH = 0.18
+PALM_FROM_BACK = 0.05
 # The pedestal's face towards the robot moved back by this (m; its far face stays) to clear the
 # crouched knees: generate.py's pedestal is 0.2 m deep, its front face 0.1 m before the box centre.
 PEDESTAL_SETBACK = 0.08
 # The pedestal's y size and the course's centre line y (generate.py's defaults are Mistral's 0.2
 # and 0.42 since c114196: its right thigh hit a 0.28 m pedestal beside the box). JVRC-1 keeps
-# 0.28 and 0.36: with 0.42 its first carried side step is 0.21 m (0.18 here) and it fell in it
-# (7.2 s against 14.7 s, 13 Dec, with the torque-limited, loaded postures).
-PEDESTAL_WIDTH = 0.28
+# 0.36: with 0.42 its first carried side step is 0.21 m (0.18 here) and it fell in it (7.2 s
+# against 14.7 s, 13 Dec, with the torque-limited, loaded postures); the 0.2 m pedestal: above.
+PEDESTAL_WIDTH = 0.2
 COURSE_SIDE = 0.36
 # Mistral's palm frames on the box's +y / -y faces (generate.carry: palm x up, z out of the box).
 LEFT_PALM = [[0, 1, 0], [0, 0, 1], [1, 0, 0]]  # rows of columns([0, 0, 1], [1, 0, 0], [0, 1, 0])
@@ -57,8 +83,8 @@ def edit(text, old, new):
 
 
 def carry(palm_pitch=PALM_PITCH, box_x=BOX_X, box_z=BOX_Z, box_width=BOX_WIDTH,
-          pedestal_setback=PEDESTAL_SETBACK, pedestal_width=PEDESTAL_WIDTH, side=COURSE_SIDE,
-          name="jvrc1_carry", **kw):
+          box_depth=BOX_DEPTH, palm_from_back=PALM_FROM_BACK, pedestal_setback=PEDESTAL_SETBACK,
+          pedestal_width=PEDESTAL_WIDTH, side=COURSE_SIDE, name="jvrc1_carry", **kw):
     """The carry for JVRC-1; kw goes to generate.carry (duration_scale, step_height, ...)."""
     base = tuple(float(v) for v in BASE.split("[")[1].split("]")[0].split(","))
     t = generate.carry(robot=ROBOT.split(": ")[1], box_x=box_x, box_z=box_z, name=name, base=base,
@@ -73,8 +99,15 @@ def carry(palm_pitch=PALM_PITCH, box_x=BOX_X, box_z=BOX_Z, box_width=BOX_WIDTH,
                  f"{generate.num(h / 2)}], size: [{generate.num(0.2 - pedestal_setback)}, "
                  f"{generate.num(pedestal_width)}, "
                  f"{generate.num(h)}]")
+    if box_depth != 0.3 or palm_from_back != 0.045:
+        x0 = generate.num(box_x - 0.15 + 0.045)
+        x1 = generate.num(box_x - box_depth / 2 + palm_from_back)
+        for y in ("0.15", "-0.15"):
+            t = edit(t, f"position: [{x0}, {y}, ", f"position: [{x1}, {y}, ")
+    if box_width != 0.3 or box_depth != 0.3:
+        t = edit(t, "size: [0.3, 0.3, 0.25]",
+                 f"size: [{generate.num(box_depth)}, {generate.num(box_width)}, 0.25]")
     if box_width != 0.3:
-        t = edit(t, "size: [0.3, 0.3, 0.25]", f"size: [0.3, {generate.num(box_width)}, 0.25]")
         for side in (1, -1):
             t = edit(t, f", {generate.num(side * 0.15)}, {generate.num(box_z)}]",
                      f", {generate.num(side * box_width / 2)}, {generate.num(box_z)}]")

@@ -5,12 +5,12 @@
 name: jvrc1_carry
 terrain:
   - {type: plane, name: floor, friction: 0.8}
-  - {type: box, name: pedestal, position: [0.38, 0, 0.35], size: [0.12, 0.28, 0.7], friction: 0.8}
+  - {type: box, name: pedestal, position: [0.36, 0, 0.4], size: [0.12, 0.2, 0.8], friction: 0.8}
   - {type: step, name: stair, position: [1.4, 0.36], size: [0.800, 1.2], height: 0.1, friction: 0.8}
   - {type: slope, name: slope, start: [1.8, 0.36, 0.1], length: 1.0, width: 1.2, angle_deg: 12.0, friction: 0.8}
   - {type: step, name: landing, position: [3.5890738, 0.36], size: [1.6218524, 1.2], height: 0.3079117, friction: 0.8}
 objects:
-  - {name: box, size: [0.3, 0.3, 0.25], mass: 2.0, friction: 0.8, position: [0.34, 0, 0.825]}
+  - {name: box, size: [0.18, 0.3, 0.25], mass: 2.0, friction: 0.8, position: [0.32, 0, 0.925]}
 robot:
   description: ../../control/model/data/jvrc1.yaml
   base: {position: [-0.0536, -0.0013]}
@@ -27,241 +27,241 @@ stances:
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
     label: left hand on the box
     duration: 1.8
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     label: grasp
     duration: 1.5
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     label: lift
     duration: 1.5
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.02, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.27, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.27, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, 0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.45, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.02, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     label: clear of the pedestal
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.45, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.02, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.22, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.22, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.44, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.22, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.44, 0.45, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.44, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.66, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: floor, position: [0.66, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.86, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: floor, position: [0.66, 0.27, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.86, 0.45, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: floor, position: [0.86, 0.45, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.14, 0.27, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: stair, position: [1.14, 0.27, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.4, 0.45, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.14, 0.27, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.4, 0.45, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.4, 0.45, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.64, 0.27, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: stair, position: [1.64, 0.27, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.66, 0.45, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: stair, position: [1.64, 0.27, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.66, 0.45, 0.1], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: stair, position: [1.66, 0.45, 0.1], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: slope, position: [1.95, 0.27, 0.1318835], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: slope, position: [1.95, 0.27, 0.1318835], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.2, 0.45, 0.1850226], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: slope, position: [1.95, 0.27, 0.1318835], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.2, 0.45, 0.1850226], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.2, 0.45, 0.1850226], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: slope, position: [2.44, 0.27, 0.2360362], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: slope, position: [2.44, 0.27, 0.2360362], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.64, 0.45, 0.2785475], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: slope, position: [2.44, 0.27, 0.2360362], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.64, 0.45, 0.2785475], quaternion: [0.9945219, 0, -0.1045285, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: slope, position: [2.64, 0.45, 0.2785475], quaternion: [0.9945219, 0, -0.1045285, 0]}
       - {robot: right_foot, surface: landing, position: [2.92, 0.27, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: landing, position: [2.92, 0.27, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.16, 0.45, 0.3079117], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: landing, position: [2.92, 0.27, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.16, 0.45, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.16, 0.45, 0.3079117], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: landing, position: [3.4, 0.27, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: right_foot, surface: landing, position: [3.4, 0.27, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0
   - contacts:
       - {robot: left_foot, surface: landing, position: [3.4, 0.45, 0.3079117], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: landing, position: [3.4, 0.27, 0.3079117], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: box, position: [0.235, 0.15, 0.825], quaternion: [-0.5, 0.5, 0.5, 0.5]}
-      - {robot: right_hand, surface: box, position: [0.235, -0.15, 0.825], quaternion: [0.5, 0.5, -0.5, 0.5]}
+      - {robot: left_hand, surface: box, position: [0.28, 0.15, 0.925], quaternion: [-0.5, 0.5, 0.5, 0.5]}
+      - {robot: right_hand, surface: box, position: [0.28, -0.15, 0.925], quaternion: [0.5, 0.5, -0.5, 0.5]}
     duration: 1.0

@@ -96,7 +96,7 @@ if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvr
   corniche_add_until_done(jvrc1_corniche SCENE tests/closed_loop/data/jvrc1_corniche.yaml
     DOMAIN 67 TIMEOUT 600 DISABLED)
   # Disabled with ClosedLoopJvrc1Carry.DISABLED_Carry (tests/closed_loop/jvrc1_carry_test.cpp
-  # says why): JVRC-1 falls at 6.8 s in the first carried side step.
+  # says why): JVRC-1 falls at 10.5 s, its CoM sinking in the carried side steps.
   corniche_add_until_done(jvrc1_carry SCENE tests/closed_loop/data/jvrc1_carry.yaml
     DOMAIN 68 TIMEOUT 600 DISABLED)
 endif()
