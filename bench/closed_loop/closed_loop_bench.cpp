@@ -5,14 +5,21 @@
 //   BM_ClosedLoopPrefix/<scene>  the first kPrefixSeconds of the scene per iteration (usable
 //                                with --benchmark_repetitions)
 //   BM_ClosedLoopFull/<scene>    the whole scene to its end, once (--until-done)
+//   BM_ClosedLoopPrefixCpuSplit/<scene>, BM_ClosedLoopFullCpuSplit/<scene>  the same with the
+//                                physics and brain wrappers also read in thread CPU time
 //
 // Counters (per physics step, wall time, µs): physics_us (plant command + step + measure),
 // wbc_us (whole-body step: model update + QP build + solve, from the controller's own timer),
 // preview_us (replans), brain_rest_us (the rest of the brain: state machine, references,
 // command integration), loop_rest_us (figures, events, snapshots); on a loaded machine read
-// them as fractions of step_us. physics_cpu_us and brain_cpu_us are the same two wrappers in
-// thread CPU time (load-independent; each clock read costs ~0.3 µs). rtf = simulated s per
-// CPU s of the loop thread (one core), rtf_wall = simulated s per wall s.
+// them as fractions of step_us. rtf = simulated s per CPU s of the loop thread (one core),
+// rtf_wall = simulated s per wall s, loop_cpu_us = the loop thread's CPU time per step (one
+// read before and after the run).
+// Why the CPU split is not the default: a thread CPU clock read (clock_gettime of
+// CLOCK_THREAD_CPUTIME_ID) is a system call, not a vDSO read like steady_clock. On this
+// machine it costs ~1.5 µs of CPU (and ~9 µs of wall time when loaded) against ~0.1 µs, and
+// the split read it 8 times per 1 ms step, which made the carry's rtf read 5-15 % under the
+// server's (the *CpuSplit runs measure that cost: physics_cpu_us, brain_cpu_us).
 // The whole-body rate is the default (ControllerConfig::wbc_period_steps) unless the
 // environment variable CORNICHE_WBC_PERIOD=N is set; CORNICHE_ELIMINATE_TORQUES=1/0 picks the
 // reduced QP / eq. (18) (default: ControllerConfig's).
@@ -45,8 +52,19 @@ double cpu_us() {
 }
 
 struct Split {
+  bool cpu = false;  // also read the thread CPU clock around each call
   double physics_us = 0.0, brain_us = 0.0, physics_cpu_us = 0.0, brain_cpu_us = 0.0;
 };
+
+// Times one call: wall always, thread CPU only with split.cpu.
+template <class F>
+void timed(Split& split, double& wall_us, double& cpu_total_us, F&& f) {
+  const auto t0 = Clock::now();
+  const double c0 = split.cpu ? cpu_us() : 0.0;
+  f();
+  if (split.cpu) cpu_total_us += cpu_us() - c0;
+  wall_us += us_since(t0);
+}
 
 // The plant and brain of the server, each call timed (steady_clock: a vDSO call, ~20 ns).
 class TimedPlant final : public cc::Plant {
@@ -56,25 +74,13 @@ class TimedPlant final : public cc::Plant {
   double dt() const override { return p_->dt(); }
   void reset() override { p_->reset(); }
   void command(const cc::JointTargets& t) override {
-    const auto t0 = Clock::now();
-    const double c0 = cpu_us();
-    p_->command(t);
-    s_.physics_cpu_us += cpu_us() - c0;
-    s_.physics_us += us_since(t0);
+    timed(s_, s_.physics_us, s_.physics_cpu_us, [&] { p_->command(t); });
   }
   void step() override {
-    const auto t0 = Clock::now();
-    const double c0 = cpu_us();
-    p_->step();
-    s_.physics_cpu_us += cpu_us() - c0;
-    s_.physics_us += us_since(t0);
+    timed(s_, s_.physics_us, s_.physics_cpu_us, [&] { p_->step(); });
   }
   void measure(cc::PlantState& out) const override {
-    const auto t0 = Clock::now();
-    const double c0 = cpu_us();
-    p_->measure(out);
-    s_.physics_cpu_us += cpu_us() - c0;
-    s_.physics_us += us_since(t0);
+    timed(s_, s_.physics_us, s_.physics_cpu_us, [&] { p_->measure(out); });
   }
 
  private:
@@ -87,11 +93,7 @@ class TimedBrain final : public cc::Brain {
   TimedBrain(std::unique_ptr<cc::Brain> b, Split& s) : b_(std::move(b)), s_(s) {}
   void reset(const cc::PlantState& m) override { b_->reset(m); }
   void update(const cc::PlantState& m, double t, cc::JointTargets& out) override {
-    const auto t0 = Clock::now();
-    const double c0 = cpu_us();
-    b_->update(m, t, out);
-    s_.brain_cpu_us += cpu_us() - c0;
-    s_.brain_us += us_since(t0);
+    timed(s_, s_.brain_us, s_.brain_cpu_us, [&] { b_->update(m, t, out); });
   }
   const cc::BrainStatus& status() const override { return b_->status(); }
   std::shared_ptr<const cc::StanceSequenceView> stances() const override { return b_->stances(); }
@@ -119,7 +121,8 @@ cc::WorldSpec spec() {
 struct Totals {
   double sim_s = 0.0, wall_s = 0.0, steps = 0.0;
   double physics_us = 0.0, brain_us = 0.0, wbc_us = 0.0, preview_us = 0.0;
-  double physics_cpu_us = 0.0, brain_cpu_us = 0.0;
+  double physics_cpu_us = 0.0, brain_cpu_us = 0.0, loop_cpu_us = 0.0;
+  bool cpu_split = false;
   bool all_completed = true, any_fell = false;
 };
 
@@ -128,6 +131,7 @@ struct Totals {
 void run_once(benchmark::State& state, const std::string& scene, double duration_s, Totals& tot) {
   state.PauseTiming();
   Split split;
+  split.cpu = tot.cpu_split;
   const cc::WorldFactory inner = cc::make_world_factory(spec());
   cc::WorldFactory timed = [&inner, &split](const std::filesystem::path& f) {
     cc::World w = inner(f);
@@ -141,8 +145,11 @@ void run_once(benchmark::State& state, const std::string& scene, double duration
   cfg.until_done = duration_s <= 0.0;
   auto loop = std::make_unique<cc::Loop>(cfg, timed, cc::resolve_scene(scene, spec().assets_dir));
   split = Split{};  // building the world ran nothing timed, but be sure
+  split.cpu = tot.cpu_split;
   state.ResumeTiming();
+  const double cpu0 = cpu_us();
   const cc::RunResult r = loop->run();
+  tot.loop_cpu_us += cpu_us() - cpu0;
   state.PauseTiming();
   tot.sim_s += r.sim_time_s;
   tot.wall_s += r.wall_s;
@@ -170,31 +177,56 @@ void report(benchmark::State& state, const Totals& t) {
   state.counters["brain_rest_us"] = (t.brain_us - t.wbc_us - t.preview_us) / n;
   state.counters["loop_rest_us"] = (1e6 * t.wall_s - t.physics_us - t.brain_us) / n;
   state.counters["step_us"] = 1e6 * t.wall_s / n;
-  state.counters["physics_cpu_us"] = t.physics_cpu_us / n;
-  state.counters["brain_cpu_us"] = t.brain_cpu_us / n;
+  state.counters["loop_cpu_us"] = t.loop_cpu_us / n;
+  if (t.cpu_split) {
+    state.counters["physics_cpu_us"] = t.physics_cpu_us / n;
+    state.counters["brain_cpu_us"] = t.brain_cpu_us / n;
+  }
   if (!t.all_completed || t.any_fell)
     state.SkipWithError(t.any_fell ? "the robot fell" : "the scene did not complete");
 }
 
-void BM_ClosedLoopPrefix(benchmark::State& state, const char* scene) {
+void prefix(benchmark::State& state, const char* scene, bool cpu_split) {
   Totals t;
+  t.cpu_split = cpu_split;
   for (auto _ : state) run_once(state, scene, kPrefixSeconds, t);
   report(state, t);
 }
 
-void BM_ClosedLoopFull(benchmark::State& state, const char* scene) {
+void full(benchmark::State& state, const char* scene, bool cpu_split) {
   Totals t;
+  t.cpu_split = cpu_split;
   for (auto _ : state) run_once(state, scene, 0.0, t);
   report(state, t);
 }
 
-#define CORNICHE_SCENE_BENCH(scene)                     \
-  BENCHMARK_CAPTURE(BM_ClosedLoopPrefix, scene, #scene) \
-      ->Unit(benchmark::kMillisecond)                   \
-      ->Iterations(1);                                  \
-  BENCHMARK_CAPTURE(BM_ClosedLoopFull, scene, #scene)   \
-      ->Unit(benchmark::kMillisecond)                   \
-      ->Iterations(1)                                   \
+void BM_ClosedLoopPrefix(benchmark::State& state, const char* scene) {
+  prefix(state, scene, false);
+}
+void BM_ClosedLoopFull(benchmark::State& state, const char* scene) {
+  full(state, scene, false);
+}
+void BM_ClosedLoopPrefixCpuSplit(benchmark::State& state, const char* scene) {
+  prefix(state, scene, true);
+}
+void BM_ClosedLoopFullCpuSplit(benchmark::State& state, const char* scene) {
+  full(state, scene, true);
+}
+
+#define CORNICHE_SCENE_BENCH(scene)                             \
+  BENCHMARK_CAPTURE(BM_ClosedLoopPrefix, scene, #scene)         \
+      ->Unit(benchmark::kMillisecond)                           \
+      ->Iterations(1);                                          \
+  BENCHMARK_CAPTURE(BM_ClosedLoopFull, scene, #scene)           \
+      ->Unit(benchmark::kMillisecond)                           \
+      ->Iterations(1)                                           \
+      ->Repetitions(1);                                         \
+  BENCHMARK_CAPTURE(BM_ClosedLoopPrefixCpuSplit, scene, #scene) \
+      ->Unit(benchmark::kMillisecond)                           \
+      ->Iterations(1);                                          \
+  BENCHMARK_CAPTURE(BM_ClosedLoopFullCpuSplit, scene, #scene)   \
+      ->Unit(benchmark::kMillisecond)                           \
+      ->Iterations(1)                                           \
       ->Repetitions(1)
 
 CORNICHE_SCENE_BENCH(flat);

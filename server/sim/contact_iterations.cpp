@@ -13,8 +13,10 @@
 // limits from the normal impulses, the implicit friction cone, the residual returned) is
 // Bullet's btMultiBodyConstraintSolver::solveSingleIteration, so the impulses are Bullet's up
 // to rounding (link_space_test). The finish adds the iterations' total velocity change
-// M^-1 C^T p (p: the impulse changes per block entry) to deltaV in one pass, where Bullet
-// added it row update by row update, and to m_data's du.
+// M^-1 C^T p = L^-1 Z p (p: the impulse changes per block entry) to deltaV in one pass, where
+// Bullet added it row update by row update, and to m_data's du. Row updates that change nothing
+// (a zero impulse change) are skipped, and the two rows of a friction pair update s in one pass
+// (the same additions in the same order on every entry).
 #include <BulletDynamics/ConstraintSolver/btSolverBody.h>
 
 #include <algorithm>
@@ -36,11 +38,12 @@ int RobotContactSolver::block_of_link(int link) {
   return block_of_link_[link + 1];
 }
 
-int RobotContactSolver::block_of_dof(int dof) {
+int RobotContactSolver::block_of_dof(int dof, int link) {
   for (std::size_t i = 0; i < blocks_.size(); ++i)
     if (blocks_[i].dof == dof) return static_cast<int>(i);
   Block b;
   b.dof = dof;
+  b.joint_link = link;
   b.offset = k_;
   k_ += 1;
   blocks_.push_back(b);
@@ -53,6 +56,10 @@ bool RobotContactSolver::add_row_side(const btMultiBodySolverConstraint& c, cons
   const bool b = c.m_multiBodyB == robot_ && c.m_multiBodyA == nullptr;
   if (!a && !b) return false;  // another multibody, or the robot on both sides
   side.on_a = a;
+  // the other side's solver body when it can move (the fixed body's velocity stays zero:
+  // btSolverBody::internalApplyImpulse skips a body without m_originalBody)
+  side.other = a ? c.m_solverBodyIdB : c.m_solverBodyIdA;
+  if (side.other >= 0 && m_tmpSolverBodyPool[side.other].m_originalBody == nullptr) side.other = -1;
   const int jac = a ? c.m_jacAindex : c.m_jacBindex;
   side.jac = jac;
   const int n = robot_->getNumDofs() + 6;
@@ -62,7 +69,7 @@ bool RobotContactSolver::add_row_side(const btMultiBodySolverConstraint& c, cons
     const int dof = 6 + robot_->getLink(c.m_linkA).m_dofOffset;
     const btScalar direction = m_data.m_jacobians[jac + dof];
     if (direction != 1 && direction != -1) return false;
-    const Block& blk = blocks_[static_cast<std::size_t>(block_of_dof(dof))];
+    const Block& blk = blocks_[static_cast<std::size_t>(block_of_dof(dof, c.m_linkA))];
     side.offset = blk.offset;
     side.size = 1;
     side.w[0] = direction;
@@ -121,52 +128,59 @@ bool RobotContactSolver::prepare_link_space(const btContactSolverInfo& info) {
   const int k = k_;
   if (k == 0) return true;
 
-  // each block's rows of C (J_L from the link's basis, or e_dof) and M^-1 C^T
+  // each block's rows of C (J_L, or e_dof) and Z_b = L^-T C_b^T on its root path
   int joints = 0;
   for (const Block& b : blocks_) joints += b.link == -2 ? 1 : 0;
   dof_response_.resize(static_cast<std::size_t>(joints) * static_cast<std::size_t>(n));
-  cols_.clear();
   int j = 0;
   for (Block& b : blocks_) {
-    b.col_begin = static_cast<int>(cols_.size());
     if (b.link != -2) {
-      const double* B = basis(mb, b.link);
+      const double* B = chain_block(mb, b.link);
+      const std::vector<int>& path = chains_[static_cast<std::size_t>(b.link + 1)];
       b.J = B;
-      b.R = B + 6 * n;
-      for (int c = 0; c < 6; ++c) cols_.push_back(c);
-      for (int l = b.link; l >= 0; l = mb.getLink(l).m_parent)
-        for (int a = 0; a < mb.getLink(l).m_dofCount; ++a)
-          cols_.push_back(6 + mb.getLink(l).m_dofOffset + a);
+      b.Z = B + 6 * n;
+      b.width = 6;
+      b.path = path.data();
+      b.path_size = static_cast<int>(path.size());
     } else {
-      double* x = &dof_response_[static_cast<std::size_t>(j++) * static_cast<std::size_t>(n)];
-      std::fill(x, x + n, 0.0);
-      x[b.dof] = 1.0;
-      inertia_.solve(x, x);
+      // the joint's dof ends a prefix of its link's path (its ancestors)
+      chain_block(mb, b.joint_link);
+      const std::vector<int>& path = chains_[static_cast<std::size_t>(b.joint_link + 1)];
+      int m = 0;
+      while (m < static_cast<int>(path.size()) && path[static_cast<std::size_t>(m)] != b.dof) ++m;
+      if (m == static_cast<int>(path.size())) return false;
+      double* z = &dof_response_[static_cast<std::size_t>(j++) * static_cast<std::size_t>(n)];
+      std::fill(z, z + m, 0.0);
+      z[m] = 1.0;
+      inertia_.chain_half_solve(path.data(), m + 1, z, 1);
       b.J = nullptr;
-      b.R = x;
-      cols_.push_back(b.dof);
+      b.Z = z;
+      b.width = 1;
+      b.path = path.data();
+      b.path_size = m + 1;
     }
-    b.col_end = static_cast<int>(cols_.size());
   }
 
-  // G = C M^-1 C^T (symmetric), column-major; a link's C rows are zero off its chain
+  // G = C M^-1 C^T = Z^T Z (symmetric), column-major. Two root paths share a prefix (their
+  // common ancestors) and Z is zero off its path, so a block pair sums over that prefix only;
+  // a link's diagonal block is the one its lean rows used (link_block).
   G_.resize(static_cast<std::size_t>(k) * static_cast<std::size_t>(k));
   const std::size_t ku = static_cast<std::size_t>(k);
   for (std::size_t x = 0; x < blocks_.size(); ++x) {
     const Block& cb = blocks_[x];
-    const int cs = cb.link != -2 ? 6 : 1;
     for (std::size_t y = 0; y <= x; ++y) {
       const Block& rb = blocks_[y];
-      const int rs = rb.link != -2 ? 6 : 1;
-      for (int m = 0; m < cs; ++m) {
-        const double* r = cb.R + m * n;
-        for (int i = 0; i < rs; ++i) {
+      const double* diag = x == y && cb.link != -2 ? link_block(mb, cb.link) : nullptr;
+      int common = 0;
+      const int limit = std::min(cb.path_size, rb.path_size);
+      while (common < limit && cb.path[common] == rb.path[common]) ++common;
+      for (int m = 0; m < cb.width; ++m) {
+        for (int i = 0; i < rb.width; ++i) {
           double sum = 0;
-          if (rb.link == -2) {
-            sum = r[rb.dof];
+          if (diag != nullptr) {
+            sum = diag[i * 6 + m];
           } else {
-            const double* Ji = rb.J + i * n;
-            for (int q = rb.col_begin; q < rb.col_end; ++q) sum += Ji[cols_[q]] * r[cols_[q]];
+            for (int t = 0; t < common; ++t) sum += cb.Z[t * cb.width + m] * rb.Z[t * rb.width + i];
           }
           const std::size_t row = static_cast<std::size_t>(rb.offset + i);
           const std::size_t col = static_cast<std::size_t>(cb.offset + m);
@@ -190,7 +204,7 @@ bool RobotContactSolver::prepare_link_space(const btContactSolverInfo& info) {
     }
     for (int i = 0; i < 6; ++i) {
       double sum = 0;
-      for (int q = b.col_begin; q < b.col_end; ++q) sum += b.J[i * n + cols_[q]] * du[cols_[q]];
+      for (int t = 0; t < b.path_size; ++t) sum += b.J[i * n + b.path[t]] * du[b.path[t]];
       s_[b.offset + i] = sum;
     }
   }
@@ -226,9 +240,10 @@ double RobotContactSolver::robot_velocity(const RowSide& side) const {
 }
 
 void RobotContactSolver::apply_robot(const RowSide& side, double impulse) {
-  const double* g = &g_[static_cast<std::size_t>(side.g)];
-  double* s = s_.data();
-  for (int i = 0; i < k_; ++i) s[i] += g[i] * impulse;
+  const double* __restrict g = &g_[static_cast<std::size_t>(side.g)];
+  double* __restrict s = s_.data();
+  const int k = k_;
+  for (int i = 0; i < k; ++i) s[i] += g[i] * impulse;
 }
 
 btScalar RobotContactSolver::row_delta(const btMultiBodySolverConstraint& c, const RowSide& side,
@@ -238,15 +253,15 @@ btScalar RobotContactSolver::row_delta(const btMultiBodySolverConstraint& c, con
   body_a = body_b = nullptr;
   if (side.on_a) {
     va = robot_velocity(side);
-  } else if (c.m_solverBodyIdA >= 0) {
-    body_a = &m_tmpSolverBodyPool[c.m_solverBodyIdA];
+  } else if (side.other >= 0) {
+    body_a = &m_tmpSolverBodyPool[side.other];
     va += c.m_contactNormal1.dot(body_a->internalGetDeltaLinearVelocity()) +
           c.m_relpos1CrossNormal.dot(body_a->internalGetDeltaAngularVelocity());
   }
   if (!side.on_a) {
     vb = robot_velocity(side);
-  } else if (c.m_solverBodyIdB >= 0) {
-    body_b = &m_tmpSolverBodyPool[c.m_solverBodyIdB];
+  } else if (side.other >= 0) {
+    body_b = &m_tmpSolverBodyPool[side.other];
     vb += c.m_contactNormal2.dot(body_b->internalGetDeltaLinearVelocity()) +
           c.m_relpos2CrossNormal.dot(body_b->internalGetDeltaAngularVelocity());
   }
@@ -276,6 +291,9 @@ btScalar project(btMultiBodySolverConstraint& c, btScalar delta, btScalar lo, bt
 
 void RobotContactSolver::apply_row(const btMultiBodySolverConstraint& c, const RowSide& side,
                                    btScalar delta, btSolverBody* body_a, btSolverBody* body_b) {
+  // a zero change adds zeros (exactly): a clamped friction pair of an unloaded point, a
+  // separating point's normal row held at 0
+  if (delta == 0) return;
   if (side.on_a)
     apply_robot(side, delta);
   else if (body_a != nullptr)
@@ -284,6 +302,26 @@ void RobotContactSolver::apply_row(const btMultiBodySolverConstraint& c, const R
   if (!side.on_a)
     apply_robot(side, delta);
   else if (body_b != nullptr)
+    body_b->internalApplyImpulse(c.m_contactNormal2 * body_b->internalGetInvMass(),
+                                 c.m_angularComponentB, delta);
+}
+
+void RobotContactSolver::apply_robot_pair(const RowSide& a, double impulse_a, const RowSide& b,
+                                          double impulse_b) {
+  const double* __restrict ga = &g_[static_cast<std::size_t>(a.g)];
+  const double* __restrict gb = &g_[static_cast<std::size_t>(b.g)];
+  double* __restrict s = s_.data();
+  const int k = k_;
+  for (int i = 0; i < k; ++i) s[i] = (s[i] + ga[i] * impulse_a) + gb[i] * impulse_b;
+}
+
+void RobotContactSolver::apply_row_other(const btMultiBodySolverConstraint& c, const RowSide& side,
+                                         btScalar delta, btSolverBody* body_a,
+                                         btSolverBody* body_b) {
+  if (!side.on_a && body_a != nullptr)
+    body_a->internalApplyImpulse(c.m_contactNormal1 * body_a->internalGetInvMass(),
+                                 c.m_angularComponentA, delta);
+  if (side.on_a && body_b != nullptr)
     body_b->internalApplyImpulse(c.m_contactNormal2 * body_b->internalGetInvMass(),
                                  c.m_angularComponentB, delta);
 }
@@ -306,17 +344,28 @@ btScalar RobotContactSolver::resolve_cone(btMultiBodySolverConstraint& ca, const
   const btScalar sum_b = btScalar(cb.m_appliedImpulse) + delta_b;
   if (sum_a * sum_a + sum_b * sum_b >= ca.m_lowerLimit * cb.m_lowerLimit) {
     // outside the friction disc: each component clipped to the disc along the same angle
-    const btScalar angle = btAtan2(sum_a, sum_b);
-    const btScalar clip_a = btFabs(ca.m_lowerLimit * btSin(angle));
-    const btScalar clip_b = btFabs(cb.m_lowerLimit * btCos(angle));
+    // (Bullet's sin and cos of atan2(sum_a, sum_b), as the ratios to the radius; atan2 of
+    // zeros is 0)
+    const btScalar radius = std::sqrt(sum_a * sum_a + sum_b * sum_b);
+    const btScalar sin_angle = radius > 0 ? sum_a / radius : btScalar(0);
+    const btScalar cos_angle = radius > 0 ? sum_b / radius : btScalar(1);
+    const btScalar clip_a = btFabs(ca.m_lowerLimit * sin_angle);
+    const btScalar clip_b = btFabs(cb.m_lowerLimit * cos_angle);
     delta_a = project(ca, delta_a, -clip_a, clip_a);
     delta_b = project(cb, delta_b, -clip_b, clip_b);
   } else {
     ca.m_appliedImpulse = sum_a;
     cb.m_appliedImpulse = sum_b;
   }
-  apply_row(ca, sa, delta_a, a_a, a_b);
-  apply_row(cb, sb, delta_b, b_a, b_b);
+  if (delta_a != 0 && delta_b != 0) {
+    // both rows' changes to s in one pass, A's then B's on each entry as two passes would
+    apply_robot_pair(sa, delta_a, sb, delta_b);
+    apply_row_other(ca, sa, delta_a, a_a, a_b);
+    apply_row_other(cb, sb, delta_b, b_a, b_b);
+  } else {
+    apply_row(ca, sa, delta_a, a_a, a_b);
+    apply_row(cb, sb, delta_b, b_a, b_b);
+  }
   return delta_a / ca.m_jacDiagABInv + delta_b / cb.m_jacDiagABInv;
 }
 
@@ -415,13 +464,15 @@ btScalar RobotContactSolver::solveGroupCacheFriendlyFinish(btCollisionObject** b
         const double change = (*arrays[a])[i].m_appliedImpulse - side.start;
         for (int m = 0; m < side.size; ++m) p_[side.offset + m] += side.w[m] * change;
       }
+    // M^-1 C^T p = L^-1 (sum_b Z_b p_b), each Z_b p_b on its path
     du_.assign(static_cast<std::size_t>(n), 0.0);
     for (const Block& b : blocks_)
-      for (int m = 0; m < (b.link != -2 ? 6 : 1); ++m) {
-        const double pm = p_[b.offset + m];
-        const double* r = b.R + m * n;
-        for (int i = 0; i < n; ++i) du_[i] += r[i] * pm;
+      for (int t = 0; t < b.path_size; ++t) {
+        double sum = 0;
+        for (int m = 0; m < b.width; ++m) sum += b.Z[t * b.width + m] * p_[b.offset + m];
+        du_[b.path[t]] += sum;
       }
+    inertia_.forward_solve(du_.data());
     mb.applyDeltaVeeMultiDof2(du_.data(), 1);
     double* du = &m_data.m_deltaVelocities[du_index_];
     for (int i = 0; i < n; ++i) du[i] += du_[i];

@@ -482,6 +482,31 @@ bool RobotContactSolver::lean_step(btPersistentManifold** manifolds, int count) 
   return ensure_inertia(*robot_);
 }
 
+const double* RobotContactSolver::chain_block(btMultiBody& mb, int link) {
+  const std::size_t bodies = static_cast<std::size_t>(mb.getNumLinks()) + 1;
+  const int n = mb.getNumDofs() + 6;
+  if (chain_stamp_.size() != bodies) {  // first use: the paths are the tree's, fixed
+    chain_stamp_.assign(bodies, -1);
+    chain_.assign(bodies * 12 * static_cast<std::size_t>(n), 0.0);
+    chains_.resize(bodies);
+    for (std::size_t b = 0; b < bodies; ++b) inertia_.chain(static_cast<int>(b) - 1, chains_[b]);
+  }
+  double* B = &chain_[static_cast<std::size_t>(link + 1) * 12 * static_cast<std::size_t>(n)];
+  if (chain_stamp_[link + 1] == stamp_) return B;
+  chain_stamp_[link + 1] = stamp_;
+  ++basis_links_;
+  inertia_.link_jacobian(mb, link, link_origin(mb, link), B);
+  // Z = L^-T J^T on the path: J's columns there, transposed (row t = dof path[t])
+  const std::vector<int>& path = chains_[static_cast<std::size_t>(link + 1)];
+  const int m = static_cast<int>(path.size());
+  double* Z = B + 6 * n;
+  for (int t = 0; t < m; ++t)
+    for (int c = 0; c < 6; ++c) Z[t * 6 + c] = B[c * n + path[static_cast<std::size_t>(t)]];
+  inertia_.chain_half_solve(path.data(), m, Z, 6);
+  solves_ += 6;
+  return B;
+}
+
 const double* RobotContactSolver::link_block(btMultiBody& mb, int link) {
   const std::size_t bodies = static_cast<std::size_t>(mb.getNumLinks()) + 1;
   if (link_block_stamp_.size() != bodies) {
@@ -492,16 +517,22 @@ const double* RobotContactSolver::link_block(btMultiBody& mb, int link) {
   if (link_block_stamp_[link + 1] == stamp_) return out;
   link_block_stamp_[link + 1] = stamp_;
   const int n = mb.getNumDofs() + 6;
-  const double* B = basis(mb, link);  // J_L (6 x n), then M^-1 J_L^T (6 x n)
+  const double* J = chain_block(mb, link);  // J_L (6 x n), then Z_L (path x 6)
+  const double* Z = J + 6 * n;
+  const std::vector<int>& path = chains_[static_cast<std::size_t>(link + 1)];
+  const int m = static_cast<int>(path.size());
   const double* u = mb.getVelocityVector();
+  // J_L u and J_L M^-1 J_L^T = Z^T Z, both on the link's path only (J_L and Z are zero off it)
   for (int i = 0; i < 6; ++i) {
     double v = 0;
-    for (int q = 0; q < n; ++q) v += B[i * n + q] * u[q];
+    for (int t = 0; t < m; ++t)
+      v += J[i * n + path[static_cast<std::size_t>(t)]] * u[path[static_cast<std::size_t>(t)]];
     out[36 + i] = v;
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j <= i; ++j) {
       double g = 0;
-      for (int q = 0; q < n; ++q) g += B[i * n + q] * B[(6 + j) * n + q];
+      for (int t = 0; t < m; ++t) g += Z[t * 6 + i] * Z[t * 6 + j];
       out[i * 6 + j] = g;
+      out[j * 6 + i] = g;
     }
   }
   return out;

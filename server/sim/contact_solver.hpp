@@ -21,8 +21,11 @@
 // velocity change only through J_L du of its own link L (6 numbers; a joint-limit row through
 // one joint rate), so the solver keeps those k = 6 (contact links) + (limit joints) numbers
 // instead of du (ndof + 6), updated by the row's column of G = C M^-1 C^T (C: the k x (ndof + 6)
-// link Jacobians and joint selectors, G built once per step from the factor of M). A row update
-// costs k multiply-adds instead of 3 (ndof + 6), in Bullet's order (rigid rows, limit rows
+// link Jacobians and joint selectors, G built once per step from the factor of M). With
+// M = L^T L, G = Z^T Z for Z = L^-T C^T, and a block's Z is zero off its link's root path (the
+// elimination only reaches ancestors), so Z costs one half solve along that path and a block of
+// G a sum over the two paths' common ancestors (the base, the waist): limb-chain sparsity. A row
+// update costs k multiply-adds instead of 3 (ndof + 6), in Bullet's order (rigid rows, limit rows
 // alternating direction, normal rows, friction pairs with the implicit cone), with Bullet's
 // projections and friction limits, so it converges to the same impulses up to rounding.
 // When every multibody row of the step is of those forms (the scenes' steps), the contact rows
@@ -78,6 +81,7 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
   /// The robot side of one row in link space: its velocity is w . s[offset, offset + size).
   struct RowSide {
     bool on_a = true;  // the robot is the row's A side (else B)
+    int other = -1;    // the other side's solver body if it can move (a scene object), else -1
     int offset = 0;    // first entry of its block in s
     int size = 0;      // 6 (a link) or 1 (a joint)
     double w[6] = {0, 0, 0, 0, 0, 0};
@@ -100,7 +104,12 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
   bool prepare_link_space(const btContactSolverInfo& info);
   bool add_row_side(const btMultiBodySolverConstraint& c, const SideRecord* lean, RowSide& side);
   int block_of_link(int link);
-  int block_of_dof(int dof);
+  int block_of_dof(int dof, int link);
+  /// The link's J_L (6 x (ndof + 6), row-major) followed by Z_L = L^-T J_L^T on its root path
+  /// (chains_[link + 1].size() x 6, interleaved; M = L^T L the step's factor), this step,
+  /// computed on first use. J_L M^-1 J_L'^T = Z_L^T Z_L' summed over the two paths' common
+  /// part only (their common ancestors: the base, and the waist for two hands).
+  const double* chain_block(btMultiBody& mb, int link);
   /// A row's impulse change before projection, rhs - cfm lambda - (v_A + v_B) / m, with the
   /// rigid solver bodies of its non-robot side (null if none).
   btScalar row_delta(const btMultiBodySolverConstraint& c, const RowSide& side,
@@ -116,6 +125,11 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
                         btMultiBodySolverConstraint& b, const RowSide& sb);
   double robot_velocity(const RowSide& s) const;
   void apply_robot(const RowSide& s, double impulse);
+  /// apply_robot of two rows, a's then b's change on every entry of s (one pass).
+  void apply_robot_pair(const RowSide& a, double impulse_a, const RowSide& b, double impulse_b);
+  /// apply_row's update of the row's non-robot side (a moving rigid body) only.
+  void apply_row_other(const btMultiBodySolverConstraint& c, const RowSide& side, btScalar delta,
+                       btSolverBody* body_a, btSolverBody* body_b);
 
   bool handled_here(const btPersistentManifold& manifold) const;
   void count_points(btPersistentManifold** manifolds, int count);
@@ -152,14 +166,20 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
   bool lean_ = false;
   std::vector<SideRecord> lean_records_[2];  // normal, friction rows of this step, in order
   std::vector<double> link_blocks_;          // (links + 1) x 42: J_L M^-1 J_L^T (36), J_L u (6)
+  std::vector<std::vector<int>> chains_;     // (links + 1) root path of each body (chain())
+  std::vector<double> chain_;                // (links + 1) x 12 x (ndof + 6): chain_block()
+  std::vector<int> chain_stamp_;             // (links + 1) step at which it was computed
   std::vector<int> link_block_stamp_;        // (links + 1) step at which it was computed
   struct Block {
-    int link = -2;   // a link's 6 (linear velocity at its origin, angular; -1 the base), or
-    int dof = -1;    // one joint rate (Bullet's index into du)
-    int offset = 0;  // first entry in s
-    const double* J = nullptr;       // its rows of C (6 x (ndof + 6)), links only
-    const double* R = nullptr;       // its columns of M^-1 C^T, transposed (size x (ndof + 6))
-    int col_begin = 0, col_end = 0;  // its nonzero columns of C, in cols_
+    int link = -2;        // a link's 6 (linear velocity at its origin, angular; -1 the base), or
+    int dof = -1;         // one joint rate (Bullet's index into du)
+    int offset = 0;       // first entry in s
+    int joint_link = -1;  // a joint block: its link
+    const double* J = nullptr;  // its rows of C (6 x (ndof + 6)), links only
+    const int* path = nullptr;  // the root path its rows of C are nonzero on (ascending dofs)
+    int path_size = 0;
+    const double* Z = nullptr;  // L^-T C_b^T on the path (path_size x width, interleaved)
+    int width = 0;              // 6 (a link) or 1 (a joint)
   };
   std::vector<Block> blocks_;
   std::vector<int> block_of_link_;       // (links + 1) block index this step, -1 none
@@ -171,8 +191,7 @@ class RobotContactSolver : public btMultiBodyConstraintSolver {
   std::vector<double> s_;                // (k) C du during the iterations
   std::vector<double> p_;                // (k) impulses of the iterations, per block entry
   std::vector<double> du_;               // (ndof + 6) their velocity change M^-1 C^T p
-  std::vector<double> dof_response_;     // (joint blocks x (ndof + 6)) M^-1 e_dof
-  std::vector<int> cols_;                // nonzero columns of each link block's Jacobian
+  std::vector<double> dof_response_;     // (joint blocks x (ndof + 6)) L^-T e_dof on its path
   int du_index_ = 0;                     // the robot's du in m_data.m_deltaVelocities
   btMultiBody* robot_ = nullptr;         // the one multibody whose links get bases
   std::vector<int> points_;              // (links + 1) contact points this step, base first

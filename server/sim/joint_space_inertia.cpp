@@ -189,6 +189,40 @@ void JointSpaceInertia::solve(const double* b, double* x) const {
   }
 }
 
+void JointSpaceInertia::chain(int link, std::vector<int>& out) const {
+  out.clear();
+  for (int i = last_dof_[static_cast<std::size_t>(link + 1)]; i >= 0; i = parent_[i])
+    out.push_back(i);
+  std::reverse(out.begin(), out.end());
+}
+
+void JointSpaceInertia::chain_half_solve(const int* path, int m, double* Z, int width) const {
+  // solve()'s first sweep restricted to the path: row path[t]'s ancestors are path[0, t)
+  if (fixed_base_)
+    for (int t = 0; t < m && path[t] < 6; ++t)
+      for (int c = 0; c < width; ++c) Z[t * width + c] = 0.0;
+  for (int t = m - 1; t >= 0; --t) {
+    const int i = path[t];
+    double* zt = Z + t * width;
+    for (int c = 0; c < width; ++c) zt[c] *= dinv_[i];
+    const double* Li = L_.row(i).data();
+    for (int u = 0; u < t; ++u) {
+      const double l = Li[path[u]];
+      double* zu = Z + u * width;
+      for (int c = 0; c < width; ++c) zu[c] -= l * zt[c];
+    }
+  }
+}
+
+void JointSpaceInertia::forward_solve(double* x) const {
+  for (int i = 0; i < n_; ++i) {
+    const double* Li = L_.row(i).data();
+    double s = x[i];
+    for (int j = parent_[i]; j >= 0; j = parent_[j]) s -= Li[j] * x[j];
+    x[i] = s * dinv_[i];
+  }
+}
+
 void JointSpaceInertia::solve_columns(double* X, int count) const {
   // the same two sweeps as solve(), six right-hand sides side by side (W_(i, c))
   double* W = W_.data();

@@ -41,6 +41,17 @@ class JointSpaceInertia {
   /// X = M^-1 X for `count` (<= 6) right-hand sides stored one after the other in X (each
   /// 6 + ndof), in one pass over the factor.
   void solve_columns(double* X, int count) const;
+  /// The dofs of the path from the root to `link`'s last dof (-1: the base's 6), ascending:
+  /// each is the parent of the next, so row t of L has its off-diagonal entries on the path
+  /// at positions < t (valid after factorize()). Clears `out` first.
+  void chain(int link, std::vector<int>& out) const;
+  /// Z = L^-T B for B zero off one root path (M^-1 = L^-1 L^-T, so B^T M^-1 B' = Z^T Z' over
+  /// the paths' common part): `path` (m dofs, as chain() gives, or a prefix of it) and Z
+  /// (m x width, row t = dof path[t], columns interleaved) holding B's entries on the path,
+  /// overwritten; L^-T B is zero off the path too (the elimination only reaches ancestors).
+  void chain_half_solve(const int* path, int m, double* Z, int width) const;
+  /// x = L^-1 x (6 + ndof): the second half of solve(), so solve(b) = forward(L^-T b).
+  void forward_solve(double* x) const;
   /// The 6 x (6 + ndof) Jacobian (row-major, rows 6 + ndof apart) of the world velocity of
   /// point `p` (world) moving with `link` (-1: the base), rows 0-2, and of the link's angular
   /// velocity, rows 3-4-5, in Bullet's coordinates (as fillConstraintJacobianMultiDof along

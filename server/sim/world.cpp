@@ -43,6 +43,27 @@ struct SelfCollisionFilter : btOverlapFilterCallback {
   }
 };
 
+// Bullet's multibody world, optionally without predictMultiBodyTransforms: before the
+// collision step it integrates a copy of every multibody's positions and writes the link
+// colliders' interpolation transforms, which only the continuous collision detection of rigid
+// bodies reads (btCollisionWorld::updateSingleAabb, btDiscreteDynamicsWorld's CCD sweeps); the
+// rigid bodies' own prediction still runs.
+class DynamicsWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  DynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s,
+                btCollisionConfiguration* c, bool skip_link_prediction)
+      : btMultiBodyDynamicsWorld(d, b, s, c), skip_(skip_link_prediction) {}
+  void predictUnconstraintMotion(btScalar dt) override {
+    if (skip_)
+      btDiscreteDynamicsWorld::predictUnconstraintMotion(dt);
+    else
+      btMultiBodyDynamicsWorld::predictUnconstraintMotion(dt);
+  }
+
+ private:
+  bool skip_;
+};
+
 }  // namespace
 
 struct World::Impl {
@@ -145,8 +166,8 @@ struct World::Impl {
       solver = std::make_unique<RobotContactSolver>(3, opt.link_space_iterations);
     else
       solver = std::make_unique<btMultiBodyConstraintSolver>();
-    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
-                                                       solver.get(), config.get());
+    world = std::make_unique<DynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
+                                            config.get(), opt.skip_link_prediction);
     world->setGravity(to_bt(scene.gravity));
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = opt.solver_iterations;

@@ -51,6 +51,10 @@ struct WorldOptions {
   bool link_space_iterations = true;
   /// Skip the narrow phase of bodies far above a plane (near_phase.hpp: same contacts).
   bool skip_far_plane_pairs = true;
+  /// Skip Bullet's prediction of the robot links' interpolation transforms before each step
+  /// (predictMultiBodyTransforms: a position step and a forward kinematics pass whose result
+  /// only continuous collision detection of rigid bodies reads; same trajectories bit for bit).
+  bool skip_link_prediction = true;
 };
 
 /// Measured contact at one robot contact surface (from Bullet's contact manifolds).

@@ -132,6 +132,8 @@ bool set_option(sim::WorldOptions& o, const std::string& kv) {
     o.shared_contact_basis = v != 0;
   else if (k == "skip_far_plane_pairs")
     o.skip_far_plane_pairs = v != 0;
+  else if (k == "skip_link_prediction")
+    o.skip_link_prediction = v != 0;
   else if (k == "link_space_iterations")
     o.link_space_iterations = v != 0;
   else if (k == "limit_rows")

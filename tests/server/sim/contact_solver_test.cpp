@@ -2,7 +2,8 @@
 // (contact_solver.hpp) against btMultiBodyConstraintSolver give the same trajectory and the
 // same measured contact wrenches up to rounding, with the robot on the floor, a foot lifting
 // and landing, and a dynamic box resting on a foot (multibody against a moving rigid body);
-// skipping far plane pairs (near_phase.hpp) changes no bit; the one-solve joint-limit rows
+// skipping far plane pairs (near_phase.hpp) and the links' prediction (world.cpp) changes no
+// bit; the one-solve joint-limit rows
 // (joint_limits.hpp) hold a joint pushed through its bound as Bullet's limit constraints do.
 #include <gtest/gtest.h>
 
@@ -94,24 +95,38 @@ TEST(SimContactSolver, WarmStartConvergesToTheColdStartSolution) {
   EXPECT_LT(g.force, 5.0);  // N, of ~290 N per sole
 }
 
-TEST(SimContactSolver, SkippingFarPlanePairsChangesNoBit) {
-  // a foot leaving and landing on the plane, and a box falling onto it from 0.3 m
+// Steps the scene of the exact shortcuts with the options `shortcut` and `reference` and
+// expects bit-identical runs: a foot leaving and landing on the plane, a box falling onto it
+// from 0.3 m and one coming to rest on the left toe.
+void expect_no_bit_changed(const WorldOptions& shortcut, const WorldOptions& reference) {
   const scene::Scene s = testing::scene_from(R"(
 terrain:
   - {type: plane, name: floor, friction: 0.8}
 objects:
   - {name: box, size: [0.1, 0.1, 0.1], mass: 2, position: [0.5, 0.3, 0.35], rpy: [0.3, 0.2, 0.1]}
+  - {name: toe_box, size: [0.06, 0.06, 0.06], mass: 2, position: [0.09, 0.11, 0.09]}
 )");
-  WorldOptions skip, all;
-  all.skip_far_plane_pairs = false;
-  World a(testing::mistral(), s, skip);
-  World b(testing::mistral(), s, all);
+  World a(testing::mistral(), s, shortcut);
+  World b(testing::mistral(), s, reference);
   const testing::RunGap g = testing::run_both(a, b, 1200, true);
   EXPECT_EQ(g.q, 0.0);
   EXPECT_EQ(g.v, 0.0);
   EXPECT_EQ(g.force, 0.0);
   EXPECT_EQ(g.object, 0.0);
   EXPECT_NEAR(a.objects()[0].pose.translation().z(), 0.05, 1e-3);  // landed and rests
+}
+
+TEST(SimContactSolver, SkippingFarPlanePairsChangesNoBit) {
+  WorldOptions all;
+  all.skip_far_plane_pairs = false;
+  expect_no_bit_changed(WorldOptions{}, all);
+}
+
+TEST(SimContactSolver, SkippingTheLinksPredictionChangesNoBit) {
+  // the links' interpolation transforms are read by no collision step of these scenes
+  WorldOptions all;
+  all.skip_link_prediction = false;
+  expect_no_bit_changed(WorldOptions{}, all);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // M times Bullet's response gives b back, and a contact row's response agrees on both robots.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -95,6 +96,77 @@ void check_robot(const model::Model& m, int trials) {
       }
     }
   }
+}
+
+// The split solve on root paths (what the link-space contact iterations use): for two links'
+// six-direction Jacobians J_a, J_b, Z = L^-T J^T computed on each link's root path gives
+// J_a M^-1 J_b^T = Z_a^T Z_b summed over the paths' common prefix, and L^-1 of Z_a (scattered)
+// gives M^-1 J_a^T, both against Bullet's articulated-body responses.
+void check_chains(const model::Model& m, int trials) {
+  ShapeStore shapes;
+  BulletRobot robot(m, shapes, {});
+  btMultiBody& mb = robot.multibody();
+  const int n = mb.getNumDofs() + 6;
+  std::mt19937 rng(5);
+  JointSpaceInertia H;
+  BulletResponse aba;
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const int last = mb.getNumLinks() - 1;
+  const std::vector<int> links = {-1, 0, last / 3, last / 2, last};
+  for (int t = 0; t < trials; ++t) {
+    robot.set_state(testing::random_q(m, rng), Eigen::VectorXd::Zero(m.nv));
+    aba.prepare(mb);
+    ASSERT_TRUE(H.factorize(mb));
+    std::vector<Rows> J(links.size()), R(links.size()), Z(links.size());
+    std::vector<std::vector<int>> path(links.size());
+    for (std::size_t a = 0; a < links.size(); ++a) {
+      const int l = links[a];
+      const btVector3 o =
+          l < 0 ? mb.getBasePos() : mb.getLink(l).m_cachedWorldTransform.getOrigin();
+      J[a].resize(6, n);
+      H.link_jacobian(mb, l, o, J[a].data());
+      R[a].resize(6, n);
+      for (int k = 0; k < 6; ++k) R[a].row(k) = aba(mb, J[a].row(k).transpose()).transpose();
+      H.chain(l, path[a]);
+      // a path starts at the root and each dof's parent is the one before it
+      ASSERT_GE(path[a].size(), 6u);
+      for (int k = 0; k < 6; ++k) EXPECT_EQ(path[a][static_cast<std::size_t>(k)], k);
+      const int ps = static_cast<int>(path[a].size());
+      for (int q = 0; q < n; ++q) {
+        const bool on = std::find(path[a].begin(), path[a].end(), q) != path[a].end();
+        if (!on) {
+          EXPECT_EQ(J[a].col(q).cwiseAbs().maxCoeff(), 0.0) << "link " << l << " dof " << q;
+        }
+      }
+      Z[a].resize(ps, 6);
+      for (int r = 0; r < ps; ++r)
+        Z[a].row(r) = J[a].col(path[a][static_cast<std::size_t>(r)]).transpose();
+      H.chain_half_solve(path[a].data(), ps, Z[a].data(), 6);
+      // L^-1 of the scattered Z is M^-1 J^T
+      for (int k = 0; k < 6; ++k) {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+        for (int r = 0; r < ps; ++r) x[path[a][static_cast<std::size_t>(r)]] = Z[a](r, k);
+        H.forward_solve(x.data());
+        EXPECT_LT((x - R[a].row(k).transpose()).norm(), 1e-11 * x.norm()) << "link " << l;
+      }
+    }
+    for (std::size_t a = 0; a < links.size(); ++a)
+      for (std::size_t b = 0; b < links.size(); ++b) {
+        std::size_t common = 0;
+        while (common < std::min(path[a].size(), path[b].size()) &&
+               path[a][common] == path[b][common])
+          ++common;
+        const int c = static_cast<int>(common);
+        const Eigen::Matrix<double, 6, 6> G = Z[a].topRows(c).transpose() * Z[b].topRows(c);
+        const Eigen::Matrix<double, 6, 6> ref = J[a] * R[b].transpose();
+        EXPECT_LT((G - ref).cwiseAbs().maxCoeff(), 1e-11 * ref.cwiseAbs().maxCoeff())
+            << "links " << links[a] << ", " << links[b];
+      }
+  }
+}
+
+TEST(SimJointSpaceInertia, ChainSolvesMatchBulletsResponsesOnMistral) {
+  check_chains(testing::mistral().model, 5);
 }
 
 TEST(SimJointSpaceInertia, MatchesBulletsArticulatedBodyResponseOnMistral) {
