@@ -112,3 +112,22 @@ rotor_inertia:
   L_ELBOW_Y: 0.1240
   L_WRIST_R: 0.0876
   L_WRIST_Y: 0.1240
+
+# Per-robot controller settings (assets/controller/README.md; defaults < this < --controller).
+# momentum_xy 0.3 (paper: 1): in JVRC-1's single supports the QP's CoP sits on the sole's inner
+# edge (y -0.038) and the CoM is 4.9 / 7.8 cm (median / p90) beside it, so the L = 0 momentum
+# task can only get its L̇x through the vertical force (∂L̇x/∂z̈ = m·l): at weight 1 it outweighs
+# com_z (1·(62.4·0.078)² = 23.7 > 20) and, with the posture task off the contact limbs, the CoM
+# sank and the flat walk fell at 2.8 s (posture engineer, 13 Dec). JVRC-1 flat with it at
+# today's defaults: 11.5 s, CoM RMS 2.2 mm (2.0 without). The same setting completes the
+# corniche (tests/closed_loop/data/jvrc1_corniche.yaml: 74.8 s, 1.2 mm in the server; at weight
+# 1 it fell at 17-39 s, the left sole on its inner edge and L_HIP_R at its 100 N·m limit in the
+# single supports on the ridge). posture 0.2, posture_on_contact_limbs and momentum_from_plan
+# keep the values these JVRC-1 runs were measured with (the defaults before 13 Dec 18:45).
+controller:
+  weights:
+    momentum_xy: 0.3
+    posture: 0.2
+  gains:
+    posture_on_contact_limbs: true
+    momentum_from_plan: true
