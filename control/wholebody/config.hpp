@@ -19,40 +19,62 @@ struct TaskWeights {
   /// (the swing foot sweeps an area about the CoM each step, so L ≈ 0 forces a net body
   /// rotation: chest_pitch reaches its −0.19 rad limit, the base pitches 0.3–0.6 rad and the
   /// CoM sinks from 0.76 to 0.57 m); with base_orientation 2 every scene completes (see there).
+  /// What bounds this weight (measured 13 Dec 18:00–18:20 on JVRC-1's flat walk, posture 2,
+  /// per-QP-step task costs and re-solves with one task changed): in single support the QP's
+  /// CoP sits on the sole's edge for the whole phase, so the x,y momentum rate can only come
+  /// from the vertical force, ∂L̇/∂z̈ = m l (l: horizontal CoM-to-CoP lever, m the mass), and the
+  /// momentum task pulls on the CoM z task (com_z) with weight momentum_xy (m l)². The paper's
+  /// ordering (CoM z before momentum) holds while momentum_xy (m l)² < com_z. Mistral
+  /// (58.1 kg; flat_long's single supports: l median 1.0 cm, p90 2.5 cm, max 5.6 cm) has
+  /// (m l)² ≤ 2.2 at p90, so 1 keeps it. JVRC-1 (62.4 kg, 0.5 s transitions: its CoM stays
+  /// 4.9 cm median, 7.8 cm p90, 11 cm max beside the support's CoP) has 23.7 at p90: at 1 the
+  /// CoM z falls 1–3.6 m/s² behind every single support (L̇x error 5–12 N m), the replans from
+  /// the measured CoM turn that sag into the plan (0.864 → 0.48 m by 2.6 s) and it falls at
+  /// 2.8 s (the same at 1 kHz eq. (18): 3.75 s). Not the posture (its re-solve without any
+  /// posture row has the same sag), the targets or the τ regularisation (re-solves without
+  /// them: same). So JVRC-1's description sets 0.3 (controller: section, tests/control/model/
+  /// data/jvrc1.yaml; momentum_xy (m l_p90)² = 7.1 < 20): with the other defaults its flat
+  /// walk completes at 0.1, 0.2, 0.3, 0.5 (CoM RMS 1.2, 1.1, 1.0, 1.0 mm) and falls at 0.7
+  /// (4.9 s) and 1 (2.8 s); at 1 kHz eq. (18) 0.2–0.5 complete. Mistral keeps 1: its carry
+  /// falls at 0.3 (a wrist pressed by the box at 11.4 s) and completes at 0.5 and 1.
   double momentum_xy = 1.0;
   double lz_dot = 0.0;  ///< track the preview's L̇z (future-work option; 0 = off)
-  /// Posture (paper: 2), the joints only as mc_rtc's PostureTask (q̈ in rad/s², kp 25, kd 10).
-  /// Why 2 fails here (flat_long, 200 Hz reduced QP, each task's cost and the posture error per
-  /// joint logged every QP step, 13 Dec 15:00-16:00): the reference is the target stance's
-  /// posture, statically stable, its CoM over the supports (single-support stances 0.09 m over
-  /// the support foot), while the preview's CoM cuts across the weight shifts (plan CoM y within
-  /// ±0.015 m over the first 2 s). The support leg's joints are already fixed by the contact,
-  /// the CoM and the base orientation, so their posture error (0.3-0.5 rad on hip and ankle
-  /// pitch/roll from every transition start, up to 1 rad on the swing leg) can only shrink by
-  /// turning the base against base_orientation (2): at 2 the base rolls 0.3 rad during the second
-  /// step, both hip rolls -0.3 rad, and the QP goes infeasible: fall at 3.1 s. At the defaults
-  /// 0.2 and 0.35 complete, 0 falls at 6.6 s, 0.5 at 20.5 s, 0.7 at 13.5 s, 1 at 7.8 s, 1.4 at
-  /// 5.1 s (corniche-server --controller FILE). Not the cause alone: kp 0 / kd 0 (a q̈ penalty)
-  /// falls at 15 s. Not a fix: a reference moving from the transition start's configuration to
-  /// the target posture with the CoM plan's progress (2: 4.9 s; 0.2: 28.4 s), because the plan
-  /// never reaches the postures' CoMs sideways. What works on Mistral: the posture off the limbs
-  /// that carry a contact or target (TaskGains::posture_on_contact_limbs false) and L regulated
-  /// to zero (momentum_from_plan false): with 2 and every other weight of the paper, all complete,
-  /// CoM RMS flat 0.7 mm, flat_long 1.4 mm, corniche 0.8 mm, carry 1.5 mm at the defaults, and
-  /// flat 0.7, flat_long 1.3, corniche 0.8, carry 1.4 mm at 1 kHz eq. (18) (closed_loop::run at
-  /// 79f5ac5; the controller file: weights.posture 2, gains.posture_on_contact_limbs false,
-  /// gains.momentum_from_plan false). Tracking the preview's L instead, the base pitches 0.3-0.5
-  /// rad (chest pitch on its limit) and flat_long falls at 30.5 s. The default stays 0.2 because
-  /// JVRC-1 flat does not pass with that combination: it falls at 2.8 s (base under 0.4 m; at
-  /// posture 1: 3.1 s, 0.5: 4.1 s; 0.2 with the same two gains completes, 1.0 mm), with its
-  /// legs already free of the posture. Measured there (per-step trace): the upper-body posture
-  /// errors stay under 0.1 rad, but the CoM sinks below the plan at the end of every single
-  /// support (z error 3, 4, 5, then 13 mm at 0.9, 1.7, 2.6, 2.7 s; at 0.2 under 1 mm but 2.8 mm
-  /// at 0.9 s) until the base is under 0.4 m; why the CoM z task (20) loses to a posture of 2
-  /// there (torque limits of its knees suspected) is not measured.
+  /// Posture (paper: 2), the joints only as mc_rtc's PostureTask (q̈ in rad/s², kp 25, kd 10),
+  /// with the two task choices of TaskGains that make the paper's 2 work: the posture off the
+  /// limbs that carry a contact or a contact target (posture_on_contact_limbs false) and L
+  /// regulated to zero (momentum_from_plan false).
+  /// Why 2 failed with the posture on every joint (flat_long, 200 Hz reduced QP, each task's
+  /// cost and the posture error per joint logged every QP step, 13 Dec 15:00-16:00): the
+  /// reference is the target stance's posture, statically stable, its CoM over the supports
+  /// (single-support stances 0.09 m over the support foot), while the preview's CoM cuts across
+  /// the weight shifts (plan CoM y within ±0.015 m over the first 2 s). The support leg's joints
+  /// are already fixed by the contact, the CoM and the base orientation, so their posture error
+  /// (0.3-0.5 rad on hip and ankle pitch/roll from every transition start, up to 1 rad on the
+  /// swing leg) can only shrink by turning the base against base_orientation (2): at 2 the base
+  /// rolls 0.3 rad during the second step, both hip rolls -0.3 rad, and the QP goes infeasible:
+  /// fall at 3.1 s (0.2 and 0.35 completed, 0.5 fell at 20.5 s, 1 at 7.8 s). Not the cause
+  /// alone: kp 0 / kd 0 (a q̈ penalty) fell at 15 s. Not a fix: a reference moving from the
+  /// transition start's configuration to the target posture with the CoM plan's progress (2:
+  /// 4.9 s), because the plan never reaches the postures' CoMs sideways. Tracking the preview's
+  /// L instead of regulating it, the base pitches 0.3-0.5 rad (chest pitch on its limit) and
+  /// flat_long falls at 30.5 s.
+  /// With the two choices, measured 13 Dec 18:10-18:20 (corniche-server --until-done, HEAD
+  /// e8adfe5 + these defaults as a controller file): Mistral flat 0.73 mm, flat_long 1.02 mm,
+  /// corniche 0.79 mm (friction violations 0.02 %), carry 1.40 mm (0.06 %); torque mode flat
+  /// 0.59 mm, corniche 0.61 mm; eq. (18) at 1 kHz flat 0.72, flat_long 1.04, corniche 0.81,
+  /// carry 1.34 mm. JVRC-1's flat walk fell at 2.8 s with these defaults alone: its CoM sank
+  /// at the end of every single support; the cause is the momentum task's pull on the vertical
+  /// force (see momentum_xy), not the posture: with momentum_xy 0.3 it completes (1.0 mm, 200 Hz
+  /// reduced and 1 kHz eq. (18)). Its description (jvrc1.yaml's controller: section, its
+  /// owner's choice) sets momentum_xy 0.3 and keeps posture 0.2 with both gains at their former
+  /// values, at which its corniche and carry were measured. The former default 0.2 (with the
+  /// posture on every joint and the preview's L tracked) remains as
+  /// assets/controller/posture_0_2.yaml. Open: with the legs
+  /// free, a leg's redundancy is set by the CoM, base and contact tasks alone, and JVRC-1's
+  /// carry straightens a knee (0.01-0.05 rad) from its reach on (jvrc-carry, 13 Dec).
   /// Earlier gains with the posture on every joint (eq. (18), 1 kHz): kp 1 / kd 2 (mc_rtc's
   /// stiffness) falls at 7.65 s, kp 1 / kd 0.2 at 10.35 s, kp 0.25 / kd 1 at 7.9 s.
-  double posture = 0.2;
+  double posture = 2.0;
   /// Base (free-flyer) orientation to the stance posture's, on its 3 rotational dof, rad/s².
   /// Not a row of the paper's table: mc_rtc's PostureTask has no free-flyer rows (Tasks zeroes
   /// them), so this is a separate body-orientation task, weighted as the paper's posture (2).
@@ -76,20 +98,21 @@ struct TaskWeights {
 struct TaskGains {
   double com_kp = 100.0, com_kd = 20.0;  ///< CoM tracking
   double momentum_kd = 10.0;             ///< angular momentum (L̇* = -kd L)
-  /// True: the momentum task tracks the preview's L and L̇; false: it regulates L to zero
-  /// (the preview's own reference, Section III-C), with L̇* = −kd L.
-  bool momentum_from_plan = true;
+  /// True: the momentum task tracks the preview's L and L̇; false (default): it regulates L to
+  /// zero (the preview's own reference, Section III-C), with L̇* = −kd L. With the posture at
+  /// the paper's 2, tracking the preview's L pitches the base (see TaskWeights::posture).
+  bool momentum_from_plan = false;
   double posture_kp = 25.0, posture_kd = 10.0;  ///< posture (joints)
   double base_kp = 25.0, base_kd = 10.0;        ///< base orientation
   double target_kp = 400.0, target_kd = 40.0;   ///< contact targets / swing tracking
   double contact_kd = 20.0;                     ///< drift damping on non-sliding contacts
-  /// True (mc_rtc's PostureTask): the posture task on every joint. False: not on the joints of
-  /// a limb that carries an active contact or contact target (the unbranched chain from that
-  /// link up to the base or a branching body: a leg; an arm, not the chest). Those joints are
-  /// then set by the contact, CoM, base orientation and target tasks alone: the stance
-  /// postures' legs (CoM statically over the supports) disagree with the preview's CoM, and
-  /// that is what a posture weight of 2 fights (see TaskWeights::posture).
-  bool posture_on_contact_limbs = true;
+  /// True (mc_rtc's PostureTask): the posture task on every joint. False (default): not on the
+  /// joints of a limb that carries an active contact or contact target (the unbranched chain
+  /// from that link up to the base or a branching body: a leg; an arm, not the chest). Those
+  /// joints are then set by the contact, CoM, base orientation and target tasks alone: the
+  /// stance postures' legs (CoM statically over the supports) disagree with the preview's CoM,
+  /// and that is what a posture weight of 2 fights (see TaskWeights::posture).
+  bool posture_on_contact_limbs = false;
 };
 
 /// Limits and velocity dampers (joint limits, collision avoidance).

@@ -300,9 +300,9 @@ TEST(ControllerConfigFile, EachKeyAloneChangesOnlyItsField) {
 }
 
 TEST(ControllerConfigFile, AbsentKeysKeepTheBase) {
-  cw::ControllerConfig base;
-  base.weights.posture = 2.0;
-  base.wbc_period_steps = 5;
+  cw::ControllerConfig base;  // a base that differs from the defaults
+  base.weights.posture = 0.5;
+  base.wbc_period_steps = 3;
   for (const std::string yaml : {"", "# only a comment\n", "---\n", "weights:\n"})
     expect_same(cw::parse_controller_config(yaml, "empty.yaml", base), base);
   const cw::ControllerConfig got =
@@ -316,13 +316,13 @@ TEST(ControllerConfigFile, NumbersAsWritten) {
   // integers and exponents read as the reals they denote; yes/no are YAML booleans
   const cw::ControllerConfig c = cw::parse_controller_config(
       "weights: {com_xy: 300, wrist_force: 1e-3, force_regularisation: 2.0E-6}\n"
-      "gains: {momentum_from_plan: no}\neliminate_torques: yes\n",
+      "gains: {momentum_from_plan: yes}\neliminate_torques: no\n",
       "numbers.yaml");
   EXPECT_EQ(c.weights.com_xy, 300.0);
   EXPECT_EQ(c.weights.wrist_force, 0.001);
   EXPECT_EQ(c.weights.force_regularisation, 2e-6);
-  EXPECT_FALSE(c.gains.momentum_from_plan);
-  EXPECT_TRUE(c.eliminate_torques);
+  EXPECT_TRUE(c.gains.momentum_from_plan);  // both against their defaults
+  EXPECT_FALSE(c.eliminate_torques);
 }
 
 TEST(ControllerConfigFile, ErrorsNameFileKeyAndReason) {
@@ -470,4 +470,28 @@ TEST(ControllerConfigFile, ShippedControllerFilesParse) {
     ++n;
   }
   EXPECT_GE(n, 1) << "no example controller file in " << dir;
+}
+
+// The defaults are the paper's walking table (Section V-A: CoM x,y 200, z 20; angular momentum
+// x,y 1; posture 2; target position 20, orientation 150), written out here from the paper.
+// paper_posture.yaml pins the posture weight and its two task choices at those defaults, and
+// posture_0_2.yaml differs from them in exactly those three keys (the former default).
+TEST(ControllerConfigFile, DefaultsAreThePapersTableAndTheShippedFilesSayWhatTheyPin) {
+  const cw::ControllerConfig d;
+  EXPECT_EQ(d.weights.com_xy, 200.0);
+  EXPECT_EQ(d.weights.com_z, 20.0);
+  EXPECT_EQ(d.weights.momentum_xy, 1.0);
+  EXPECT_EQ(d.weights.posture, 2.0);
+  EXPECT_EQ(d.weights.target_position, 20.0);
+  EXPECT_EQ(d.weights.target_orientation, 150.0);
+  EXPECT_FALSE(d.gains.posture_on_contact_limbs);
+  EXPECT_FALSE(d.gains.momentum_from_plan);
+  const std::filesystem::path dir =
+      std::filesystem::path(CORNICHE_SOURCE_DIR) / "assets" / "controller";
+  expect_same(cw::load_controller_config(dir / "paper_posture.yaml"), d);
+  cw::ControllerConfig old = d;
+  old.weights.posture = 0.2;
+  old.gains.posture_on_contact_limbs = true;
+  old.gains.momentum_from_plan = true;
+  expect_same(cw::load_controller_config(dir / "posture_0_2.yaml"), old);
 }

@@ -386,9 +386,11 @@ TEST_F(Mistral, BaseOrientationTaskTurnsTheBaseTowardsTheStanceOrientation) {
   const Eigen::Vector3d expected = config.gains.base_kp * theta * axis;
   EXPECT_LT((wbc.qdd().segment<3>(3) - expected).norm(), 1e-3 * expected.norm())
       << wbc.qdd().segment<3>(3).transpose() << " vs " << expected.transpose();
-  // With the task off the base hardly turns (the joint posture is met: q is the stance's).
+  // With the task off the base hardly turns (the joint posture is met on every joint, legs
+  // included: q is the stance's).
   config.weights.base_orientation = 0.0;
   config.weights.posture = 0.2;
+  config.gains.posture_on_contact_limbs = true;
   cw::WholeBodyController off(m, *robot, config);
   ASSERT_EQ(off.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
   EXPECT_LT(off.qdd().segment<3>(3).norm(), 1e-2 * expected.norm());
@@ -435,7 +437,7 @@ TEST_F(Mistral, PostureLeavesTheLimbsOfContactsAndTargetsToTheirTasks) {
   ASSERT_EQ(wbc.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
   for (const auto& j : free) EXPECT_EQ(weight_of(wbc, j), 0.0) << j;
   for (const auto& j : kept) EXPECT_EQ(weight_of(wbc, j), 2.0) << j;
-  // The default (mc_rtc's PostureTask) keeps the posture on every joint.
+  // mc_rtc's PostureTask (posture_on_contact_limbs true) keeps the posture on every joint.
   config.gains.posture_on_contact_limbs = true;
   cw::WholeBodyController all(m, *robot, config);
   ASSERT_EQ(all.step(q, v, ref, 1e-3).status, corniche::qp::Status::Optimal);
