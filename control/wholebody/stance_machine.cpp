@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/stance/approach.hpp"
+
 namespace corniche::wholebody {
 
 namespace {
@@ -17,12 +19,17 @@ model::SE3 pose_se3(const Eigen::Matrix<double, 7, 1>& p) {
 }
 
 constexpr double kGraspFrictionMargin = 0.5;
-// Approach from above: a link starting more than kAboveDepth below its target surface's plane
-// rises to kAboveClearance over the surface's plane (first kAboveRiseFraction of the
-// transition), moves across to over the contact point (until kAboveSwingFraction), then
-// descends along the normal (a foot onto the 0.1 m carry step is not
-// concerned; the corniche hand starts 0.22 m under the plank top).
-constexpr double kAboveDepth = 0.12;
+// Approach from above (stance::chord_passes_under): a link whose chord to the contact would
+// enter the target surface's body (it starts beside and more than kUnderTolerance below the
+// surface's plane, or beneath it) rises to kAboveClearance over the plane (first
+// kAboveRiseFraction of the transition), moves across to over the contact point (until
+// kAboveSwingFraction), then descends along the normal. Eq. (16) lifts the chord by only
+// d⊥ |p1 − p0|: the corniche palms (Mistral's 0.22 m, JVRC-1's 0.03-0.07 m under the plank
+// top, beside its end) landed on the plank's near edge 0.15-0.2 m short; a foot onto a step
+// (its chord through the step's riser) also takes this path, a foot on its floor or onto a box
+// of the same height does not. Contacts on objects keep eq. (16) (a grasp comes from outside
+// the object's face).
+constexpr double kUnderTolerance = 0.005;  // m
 constexpr double kAboveClearance = 0.08;
 constexpr double kAboveRiseFraction = 0.35;
 constexpr double kAboveSwingFraction = 0.7;
@@ -153,7 +160,13 @@ void StanceMachine::begin_transition(int nu, double t, const model::Data& d) {
     rotation_start_ = t;
     const double t_end = std::max(tr.end, t + 0.1);
     const double depth = (c.position() - p).dot(c.normal());
-    if (depth > kAboveDepth) {
+    const scene::Terrain* terrain =
+        c.on_object ? nullptr : scene_.find_terrain(c.environment_surface);
+    const bool above =
+        terrain != nullptr &&
+        stance::chord_passes_under(p, c.position(), c.pose,
+                                   stance::terrain_footprint(*terrain, c.pose), kUnderTolerance);
+    if (above) {
       // A surface above the link (a hand onto the corniche plank): eq. (16)'s lift is
       // perpendicular to the chord, so the link would rise under the surface and push on its
       // underside or edge. Rise along n to clearance over the surface's plane, move across to

@@ -11,33 +11,39 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
   expect_accepted(run_scene(jvrc1_scene("jvrc1_flat.yaml"), 60.0));
 }
 
-// The corniche (jvrc1_corniche.yaml, plank top at 1.0 m). Disabled. Measured with JVRC1_DEBUG
-// (HEAD of 13 Dec 15:00, load ~10, run of cl::run: falls at 6.3 s, chest on the floor):
-// (1) CAUSE of the first palm swing's chest twist (stance 10->11): the eq. (16) swing of a link
-// never in contact before starts where it was in posture 0 (stance::build_sequence swing_start
-// -> initial_surface_positions), before the 0.7 m walk: its waypoint is (0.169, 0.314, 0.903)
-// for the target (0.95, 0.38, 1.0) while the wrist is at x 0.75 at 5.0 s, and the machine's
-// SwingTrajectory::replan keeps that waypoint, so the palm target runs 0.6 m backwards (wrist
-// x 0.75 -> -0.07 in 0.6 s, WAIST_Y to 0.75 rad, the right hand sweeping under the plank); at
-// target kp 100 / kd 20 it merely tracks that path less. With the swing rebuilt from the
-// palm's actual position (eq. (16), a scratch patch of stance_machine.cpp, asked for in
-// coord/requests.md) the palm goes straight to the plank: with the plank from x 0.92 the run
-// reaches 7.7 s, the palm landing on its edge (wrist link 24-70 N on the plank, palm surface
-// 1-11 N) with both soles' CoP on the heel edge, then falls back. With the plank from 0.88 the
-// left hand, carried forward at z 0.97-1.0 in the approach walk (WAIST_P -0.28, the arms
-// swinging up with the momentum task), presses the plank's end at 3.5 s (44-87 N).
-// (2) Over the palm-held shuffle (reached at target kp 100 / kd 20) the CoM sank 0.88 -> 0.70 m:
-// the preferred-axis reference headed for the last stance ~70 s away, i.e. restarted from the
-// measured height at every replan. preview::Settings::axis_goal = Window (the default since
-// 13 Dec: the CoM reference path at the window's end, tests/control/preview/axis_goal_test.cpp)
-// is the preview's fix. On a HEAD copy with (a) the swing rebuilt from the actual position,
-// (b) stance_machine's kAboveDepth 0.12 -> 0 (the palm starts only 0.03-0.07 m under the plank's
-// top, so eq. (16)'s ~3 cm lift dragged the hand onto the plank 0.15-0.2 m short: wrist link
-// 44-65 N on it, soles' CoP on the heel edge, fall at 7.0 s) and (c) the plank from x 0.92 with
-// the first two palm placements 5 cm further (1.0, 0.98), the run goes to 43.2 s (stance 64->65,
-// single support on the ridge, CoM drifting to y -0.094, QP infeasible, then the base falls)
-// with the CoM at 0.878-0.884 m at 41-42 s: the height no longer sinks. (a), (b) are asked of
-// stance_machine's owner (coord/requests.md); (c) is not committed (only measured with them).
+// The corniche (jvrc1_corniche.yaml: plank top at 1.0 m, from x 0.92, the first two palms at
+// 1.0 / 0.98). Disabled: it completes but fails the friction criterion. What got it there (each
+// measured with JVRC1_DEBUG):
+// (1) The first palm swing twisted the chest: a link never in contact had its eq. (16) swing
+//     planned from its place in posture 0; swings now restart from the actual position (4345dbf).
+// (2) The palm starts only 0.03-0.07 m under the plank top, beside its end: eq. (16)'s ~3 cm
+//     lift dragged the hand onto the plank's near edge 0.15-0.2 m short (wrist link 44-65 N on
+//     it, soles' CoP on the heel edge, fall at 7 s). The stance machine's rise / across /
+//     descend path is now chosen geometrically (stance::chord_passes_under, 13 Dec: the chord
+//     enters the plank's footprint 1.6 cm under its top), not by a 0.12 m depth.
+// (3) The CoM sank 0.88 -> 0.70 m over the shuffle: the preview's preferred-axis goal is the
+//     reference at the window's end (1dabd31).
+// (4) Ridge shuffle, falls at 17.9 s (this gtest) / 39.3 s (server) at momentum_xy 1: in the
+//     left single supports (left foot + palm, e.g. stance 26) L_HIP_R sits at its 100 N·m limit
+//     from 15.8 s, the left sole's CoP on its inner (-y) edge, the palm carrying 175-220 N at
+//     y 0.30-0.38 (statically that load needs the sole's CoP at y -0.13 without tangential
+//     forces: the QP balances it with ~57 N of palm friction); the CoM drifts to y -0.05..-0.1,
+//     each replan from the measured CoM takes the drift into the plan, the QP turns infeasible.
+//     Tried, not enough: soles at y +-0.03 on the ridge (21.97 s), torque_regularisation 1e-5
+//     (23.6 s), momentum_from_plan false (server 19.0 s), soles 1 cm inset (server 37.7 s).
+//     jvrc1.yaml's momentum_xy 0.3 (the posture engineer's finding for JVRC-1's flat walk: at 1
+//     the L = 0 task takes L̇x out of the vertical force in single support) completes it.
+// Measured 13 Dec 18:40 (build of the working tree), defaults + jvrc1.yaml's controller section:
+// this gtest completes (74.81 s, CoM RMS 1.3 mm, max 12 mm, no fall, no unplanned touch) with
+// friction violations 3964/163205 = 2.4 % > 1 %; the server run (enabled,
+// server_core_until_done_jvrc1_corniche) 74.8 s, 1.24 mm, 0.005 %; with
+// assets/controller/eq18_1khz.yaml the server falls at 67.2 s (QP infeasible). The gtest's
+// violations are the soles' CoP: sampled every 0.1 s, 15-20 % of the soles' samples lie 1-3 mm
+// outside the described polygon (y +-0.038 / 0.040, 3 mm inset from the hull's +-0.042),
+// mostly single supports, where the QP keeps the CoP on the sole's inner edge and the foot
+// rolls onto its physical edge. The server's figure only checks the Coulomb cone with the
+// terrain's μ (server/core/loop.cpp outside_cone), not the CoP, hence 0.005 %. Next: keep the
+// QP's CoP off the edge (a CoP margin between the QP's polygon and the described one).
 TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));

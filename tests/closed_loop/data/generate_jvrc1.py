@@ -26,9 +26,19 @@ WALK_DURATION = 0.5
 PLANK_TOP = 1.0
 # x where the plank starts (generate.py: 0.80 for Mistral); it ends at generate.py's 3.10. With
 # the paper's momentum weight (momentum_xy 1) JVRC-1's arms swing up to z 0.97 in the approach
-# walk and the left hand pressed the plank's end at 0.80 (3.39 s); from 0.88 the walk is clear
-# (the first palm, at 0.95, is 4 cm inside).
-PLANK_START = 0.88
+# walk and the left hand pressed the plank's end at 0.80 (3.39 s); at 0.88 it still grazed it
+# once the swings restarted from the actual position (4345dbf: 3.5 s, 44-235 N); from 0.92 the
+# walk is clear.
+PLANK_START = 0.92
+# Palm placements less than PALM_INSET inside the plank's start go FIRST_PALMS_AHEAD further
+# along it (generate.py's first two, 0.95 and 0.93, to 1.0 and 0.98): with the plank from 0.92
+# they were 3 and 1 cm inside its end, the palm polygon (±0.03 m in x) hanging over it.
+PALM_INSET = 0.08
+FIRST_PALMS_AHEAD = 0.05
+# y of the feet in the shuffle along the ridge (generate.py puts both soles on its centre line,
+# y 0): the left sole goes +RIDGE_FEET_Y, the right one −RIDGE_FEET_Y (0.035 at most on the
+# 0.15 m ridge with JVRC-1's ±0.04 m soles).
+RIDGE_FEET_Y = 0.0
 # Yaw of the palm placements about the plank's normal, degrees (0: generate.py's palm frame
 # aligned with the world, which for JVRC-1's LeftPalm frame points the fingers outboard, +y).
 PALM_YAW = 0.0
@@ -43,7 +53,8 @@ def yaw_quaternion(deg):
 
 
 def corniche(palm_yaw=PALM_YAW, plank_top=PLANK_TOP, walk_duration=WALK_DURATION,
-             plank_start=PLANK_START, name="jvrc1_corniche", **kw):
+             plank_start=PLANK_START, first_palms_ahead=FIRST_PALMS_AHEAD,
+             ridge_feet_y=RIDGE_FEET_Y, name="jvrc1_corniche", **kw):
     """The corniche for JVRC-1; kw goes to generate.corniche (palm_y, shuffle_step, ...)."""
     t = generate.corniche(robot=ROBOT.split(": ")[1], walk_duration=walk_duration,
                           plank_top=plank_top, name=name, base=base_xy(),
@@ -56,6 +67,30 @@ def corniche(palm_yaw=PALM_YAW, plank_top=PLANK_TOP, walk_duration=WALK_DURATION
             raise SystemExit("generate_jvrc1.py: the plank is not at generate.py's x 1.95")
         t = t.replace(old, f"name: plank, position: [{generate.num((plank_start + end) / 2)}, ")
         t = t.replace("size: [2.3, 0.16, 0.04]", f"size: [{generate.num(end - plank_start)}, 0.16, 0.04]")
+    if first_palms_ahead != 0.0:
+        lines = []
+        for line in t.split("\n"):
+            key = "surface: plank, position: ["
+            if key in line:
+                x = float(line.split(key)[1].split(",")[0])
+                if x < plank_start + PALM_INSET:
+                    line = line.replace(key + line.split(key)[1].split(",")[0] + ",",
+                                        key + generate.num(x + first_palms_ahead) + ",")
+            lines.append(line)
+        t = "\n".join(lines)
+    if ridge_feet_y != 0.0:
+        lines = []
+        for line in t.split("\n"):
+            for foot, sign in (("left_foot", 1.0), ("right_foot", -1.0)):
+                key = f"robot: {foot}, surface: "
+                head, sep, tail = line.partition("position: [")
+                pos, _, rest = tail.partition("]")
+                xyz = pos.split(", ")
+                if key in head and sep and len(xyz) == 3 and float(xyz[1]) == 0.0:
+                    xyz[1] = generate.num(sign * ridge_feet_y)
+                    line = head + sep + ", ".join(xyz) + "]" + rest
+            lines.append(line)
+        t = "\n".join(lines)
     if palm_yaw != 0.0:
         old = "surface: plank, position: "
         lines = []
@@ -74,6 +109,8 @@ if __name__ == "__main__":
     ap.add_argument("--palm-yaw", type=float, default=PALM_YAW)
     ap.add_argument("--plank-top", type=float, default=PLANK_TOP)
     ap.add_argument("--plank-start", type=float, default=PLANK_START)
+    ap.add_argument("--first-palms-ahead", type=float, default=FIRST_PALMS_AHEAD)
+    ap.add_argument("--ridge-feet-y", type=float, default=RIDGE_FEET_Y)
     ap.add_argument("--set", action="append", default=[],
                     help="generate.corniche keyword, e.g. --set shuffle_step=0.1")
     a = ap.parse_args()
@@ -82,4 +119,6 @@ if __name__ == "__main__":
         k, v = s.split("=")
         kw[k] = float(v)
     with open(a.out, "w") as f:
-        f.write(corniche(palm_yaw=a.palm_yaw, plank_top=a.plank_top, plank_start=a.plank_start, **kw))
+        f.write(corniche(palm_yaw=a.palm_yaw, plank_top=a.plank_top, plank_start=a.plank_start,
+                         first_palms_ahead=a.first_palms_ahead, ridge_feet_y=a.ridge_feet_y,
+                         **kw))

@@ -6,7 +6,7 @@ terrain:
   - {type: box, name: start_floor, position: [0.1, 0, -0.1], size: [2.2, 2.0, 0.2], friction: 0.8}
   - {type: box, name: ridge, position: [1.9500000000000002, 0, -0.5], size: [1.5000000000000002, 0.15, 1.0], friction: 0.8}
   - {type: box, name: end_floor, position: [3.6, 0, -0.1], size: [1.8, 2.0, 0.2], friction: 0.8}
-  - {type: box, name: plank, position: [1.99, 0.43000000000000005, 0.98], size: [2.22, 0.16, 0.04], friction: 0.8}
+  - {type: box, name: plank, position: [2.01, 0.43000000000000005, 0.98], size: [2.18, 0.16, 0.04], friction: 0.8}
 robot:
   description: ../../control/model/data/jvrc1.yaml
   base: {position: [-0.0536, -0.0013]}
@@ -16,45 +16,45 @@ stances:
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.72, 0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
     label: left hand on the plank
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.95, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.93, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.93, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.93, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.93, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.93, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}

@@ -91,10 +91,10 @@ endif()
 # variants of tests/closed_loop/data name tests/control/model/data/jvrc1.yaml as their robot.
 if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvrc1/urdf/jvrc1.urdf")
   corniche_add_until_done(jvrc1_flat SCENE tests/closed_loop/data/jvrc1_flat.yaml DOMAIN 66)
-  # Disabled with ClosedLoopJvrc1.DISABLED_Corniche (tests/closed_loop/jvrc1_test.cpp says why):
-  # JVRC-1 falls in the first palm placement / the ridge shuffle.
+  # The corniche on JVRC-1 (74.8 s, CoM RMS 1.2 mm, 13 Dec). Its gtest stays disabled on the
+  # soles' CoP checks, which this run's friction figure does not make (jvrc1_test.cpp says why).
   corniche_add_until_done(jvrc1_corniche SCENE tests/closed_loop/data/jvrc1_corniche.yaml
-    DOMAIN 67 TIMEOUT 600 DISABLED)
+    DOMAIN 67 TIMEOUT 600)
   # Disabled with ClosedLoopJvrc1Carry.DISABLED_Carry (tests/closed_loop/jvrc1_carry_test.cpp
   # says why): JVRC-1 falls at 10.5 s, its CoM sinking in the carried side steps.
   corniche_add_until_done(jvrc1_carry SCENE tests/closed_loop/data/jvrc1_carry.yaml
