@@ -63,6 +63,7 @@ struct Solver::Workspace {
         blocks(mx.n),
         M(Eigen::MatrixXd::Zero(mx.n, mx.n + 1)),
         gram(mx.n + 1),
+        gram_block(Eigen::MatrixXd::Zero(mx.n + 1, mx.n + 1)),
         scratch(Eigen::VectorXd::Zero(mx.n + 1)) {
     const int rows_max = mx.n + mx.n_ineq + mx.n_eq;
     W.resize(mx.n + 1);
@@ -71,6 +72,11 @@ struct Solver::Workspace {
     bound_state.assign(mx.n, 0);
     ineq_state.assign(mx.n_ineq, 0);
     dropped.assign(rows_max, 0);
+    cand_row.assign(mx.n + 1, 0);
+    cand_lo.assign(mx.n + 1, 0);
+    cand_side.assign(mx.n + 1, 0);
+    keep.assign(mx.n + 1, 0);
+    touch.assign(static_cast<size_t>(std::max(mx.n, 1)) * (mx.n + 1), 0);
     for (auto* v : {&dW, &mu, &mustar, &coef, &r}) *v = Eigen::VectorXd::Zero(mx.n + 1);
     for (auto* v : {&g_eff, &xu, &x, &v, &xk, &hx, &dir}) *v = Eigen::VectorXd::Zero(mx.n);
     x_out = Eigen::VectorXd::Zero(mx.n);
@@ -128,6 +134,13 @@ struct Solver::Workspace {
   std::vector<signed char> ineq_state;   // (n_ineq) warm-start side per inequality row
   std::vector<char> dropped;             // (rows) equality dropped as linearly dependent
   detail::GramLdl gram;
+  // the blocked rebuild's workspace: its rows (candidates), their Gram matrix, which segments
+  // of H each row's m touches
+  Eigen::MatrixXd gram_block;  // (n+1 x n+1)
+  std::vector<int> cand_row, cand_lo;
+  std::vector<signed char> cand_side;
+  std::vector<char> keep;                   // (n+1)
+  std::vector<char> touch;                  // (segments x (n+1))
   Eigen::VectorXd dW, mu, mustar, coef, r;  // (n+1)
   Eigen::VectorXd scratch;                  // (n+1)
 
@@ -135,6 +148,7 @@ struct Solver::Workspace {
   Eigen::VectorXd x_out, y_eq, y_ineq, y_bounds;
   int iterations = 0;
   bool solved_once = false;
+  bool hand_states = false;  // states set by hand since the last solve: kept over a size change
   std::array<char, 200> msg{};
 
   const char* say(const char* fmt, ...) {
@@ -399,8 +413,15 @@ struct Solver::Workspace {
     return true;
   }
 
-  // Rebuilds W from the equalities and the warm-start states.
+  // Rebuilds W from the equalities and the warm-start states: at once (rebuild_blocked) when
+  // the factor is H's own or a caller's lower one, else (or if an equality turns out
+  // dependent) row by row.
   void rebuild() {
+    clear_working_set();
+    if (settings.blocked_rebuild && !upper() && rebuild_blocked()) {
+      ws_valid = true;
+      return;
+    }
     clear_working_set();
     const int n = dims.n, ni = dims.n_ineq, ne = dims.n_eq;
     for (int i = 0; i < ne; ++i) {
@@ -416,6 +437,111 @@ struct Solver::Workspace {
           state(row) = 0;
       }
     ws_valid = true;
+  }
+
+  // The rebuild's rows all at once, with the result of try_add row by row (same rows kept,
+  // same order, same slots; sums in another order): their m = L⁻¹σaᵀ by a blocked forward
+  // solve over H's blocks (detail/blocks), their Gram matrix by one product per pair of
+  // column runs on each block, and its LDLᵀ in one pass (detail/gram_ldl), instead of a
+  // triangular solve, |W| dot products and a forward substitution per row. Returns false,
+  // leaving W to be cleared and rebuilt row by row, when an equality is dependent (try_add
+  // drops it and the equalities' slots must stay their positions) or there are more than n
+  // rows (then some are dependent whatever their pivots say: try_add's cap).
+  bool rebuild_blocked() {
+    const int n = dims.n, ni = dims.n_ineq, ne = dims.n_eq;
+    int k = 0, k_eq = 0;
+    for (int i = 0; i < ne; ++i) {
+      const int row = n + ni + i;
+      dropped[row] = rows.norm(row) > 0.0 ? 0 : 1;
+      if (dropped[row]) continue;
+      if (k >= n) return false;
+      cand_row[k] = row;
+      cand_side[k++] = 1;
+    }
+    k_eq = k;
+    if (settings.warm_start)
+      for (int row = 0; row < n + ni; ++row) {
+        const int side = state(row);
+        if (side == 0) continue;
+        if (!std::isfinite(bound_of(row, side)) || rows.norm(row) == 0.0) {
+          state(row) = 0;
+          continue;
+        }
+        if (k >= n) return false;
+        cand_row[k] = row;
+        cand_side[k++] = static_cast<signed char>(side);
+      }
+    if (k == 0) return true;
+    // slots 0 … k-1 (clear_working_set left them at the back of free_slots)
+    for (int j = 0; j < k; ++j) {
+      const int row = cand_row[j];
+      const int lo = sup_lo(row);
+      const int from = blocks.segment(blocks.segment_of(lo)).begin;
+      auto m = M.col(j);
+      m.segment(from, n - from).setZero();
+      rows.axpy(row, static_cast<double>(cand_side[j]), m.data());
+      cand_lo[j] = lo;
+    }
+    auto Mk = M.topLeftCorner(n, k);
+    blocks.forward_columns(L.topLeftCorner(n, n), Mk, cand_lo.data(), touch.data());
+    // G = M_kᵀ M_k, block by block over the columns non-zero there (lower triangle)
+    auto G = gram_block.topLeftCorner(k, k);
+    G.setZero();
+    constexpr int kStrip = 32;  // product strips: Eigen's buffers stay on the stack
+    for (int q = 0; q < blocks.segment_count(); ++q) {
+      const auto& seg = blocks.segment(q);
+      const char* t = touch.data() + static_cast<std::ptrdiff_t>(q) * k;
+      const int len = seg.end - seg.begin;
+      for (int b0 = 0; b0 < k;) {  // run [b0, b1) of touched columns, ≤ kStrip
+        if (!t[b0]) {
+          ++b0;
+          continue;
+        }
+        int b1 = b0 + 1;
+        while (b1 < k && t[b1] && b1 - b0 < kStrip) ++b1;
+        auto add = [&](int a0, int a1) {  // G[b0, b1) x [a0, a1) += on this block's rows
+          for (int i = 0; i < len; i += kStrip) {
+            const int w = std::min(kStrip, len - i);
+            G.block(b0, a0, b1 - b0, a1 - a0).noalias() +=
+                Mk.block(seg.begin + i, b0, w, b1 - b0).transpose() *
+                Mk.block(seg.begin + i, a0, w, a1 - a0);
+          }
+        };
+        for (int a0 = 0; a0 < b0;) {  // the runs before this one, then itself
+          if (!t[a0]) {
+            ++a0;
+            continue;
+          }
+          int a1 = a0 + 1;
+          while (a1 < b0 && t[a1] && a1 - a0 < kStrip) ++a1;
+          add(a0, a1);
+          a0 = a1;
+        }
+        add(b0, b1);
+        b0 = b1;
+      }
+    }
+    for (int j = 0; j < k; ++j) keep[j] = 1;
+    gram.factor(G, settings.zero_tolerance, n, keep.data());
+    for (int j = 0; j < k_eq; ++j)
+      if (!keep[j]) return false;
+    free_slots.clear();
+    for (int sl = n; sl >= k; --sl) free_slots.push_back(sl);
+    for (int j = 0; j < k; ++j) {
+      const int row = cand_row[j];
+      if (!keep[j]) {
+        state(row) = 0;
+        free_slots.push_back(j);
+        continue;
+      }
+      W[nw] = Entry{row, cand_side[j], j, sup_lo(row), sup_hi(row)};
+      if (np == nw && j == nw && rows.is_equality(row)) ++np;
+      mu[nw] = 0.0;
+      dW[nw] = compute_d(W[nw]);
+      pos[row] = nw;
+      ++nw;
+    }
+    return true;
   }
 
   // ---- the dual active-set iterations -----------------------------------------------------
@@ -746,9 +872,11 @@ Result Solver::solve_impl(const Problem& problem, const Eigen::Ref<const Eigen::
     return finish(Status::InvalidInput, bad);
   }
   if (w.solved_once && (d.n != w.dims.n || d.n_eq != w.dims.n_eq || d.n_ineq != w.dims.n_ineq)) {
-    w.clear_states();  // a working set of other dimensions means nothing here
+    // a working set of other dimensions means nothing here, unless set by hand for this one
+    if (!w.hand_states) w.clear_states();
     w.x_out.setZero();
   }
+  w.hand_states = false;
   w.dims = d;
   w.solved_once = true;
   const int n = d.n;
@@ -858,10 +986,12 @@ RowState Solver::bound_state(int i) const {
 void Solver::set_ineq_state(int i, RowState s) {
   w_->ineq_state[i] = static_cast<signed char>(s);
   w_->ws_valid = false;
+  w_->hand_states = true;
 }
 void Solver::set_bound_state(int i, RowState s) {
   w_->bound_state[i] = static_cast<signed char>(s);
   w_->ws_valid = false;
+  w_->hand_states = true;
 }
 int Solver::active_count() const {
   int c = 0;
@@ -872,6 +1002,7 @@ int Solver::active_count() const {
 void Solver::reset_working_set() {
   w_->clear_states();
   w_->ws_valid = false;
+  w_->hand_states = false;
 }
 const Settings& Solver::settings() const {
   return w_->settings;

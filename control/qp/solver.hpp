@@ -64,6 +64,12 @@ struct Settings {
   int max_proximal_rounds = 1000;     ///< proximal outer iterations
   double nonconvex_tolerance = 1e-8;  ///< curvature below -this·max|H_ii| means NonConvex
   bool warm_start = true;             ///< start from the previous solve's working set
+  /// Rebuild a working set (after H or A changed) all at once: one blocked triangular solve,
+  /// Gram product and LDLᵀ for its rows instead of row-by-row appends (same rows kept). Off by
+  /// default: on this build (SSE2, Eigen's level-3 kernels on 16-42 row blocks) it costs more
+  /// instructions than the appends (qp_profile wholebody100 warm +24 %, preview +1-2 %, the
+  /// carry QP +1.6 %) for a few per cent less time on the carry.
+  bool blocked_rebuild = false;
 };
 
 /// What changed since the previous solve; unchanged parts keep their factorisations.
@@ -138,7 +144,8 @@ class Solver {
   /// Working-set state of bound i after the last solve.
   RowState bound_state(int i) const;
   /// Sets the warm start by hand (e.g. from a plan); rows of the wrong side are ignored if
-  /// their bound is infinite. Used by the next solve when Settings::warm_start is true.
+  /// their bound is infinite. Used by the next solve when Settings::warm_start is true, also
+  /// if that problem's dimensions differ from the last one's (indices are the new problem's).
   void set_ineq_state(int i, RowState s);
   void set_bound_state(int i, RowState s);
   /// Number of active inequality rows and bounds after the last solve.

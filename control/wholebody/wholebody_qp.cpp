@@ -1,5 +1,6 @@
 #include "control/wholebody/wholebody_qp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,10 +69,18 @@ WholeBodyQp::WholeBodyQp(const WholeBodySizes& sizes, const qp::Settings& settin
   in_.dampers.resize(static_cast<std::size_t>(sizes.max_dampers));
   for (auto& d : in_.dampers) d.J = Eigen::RowVectorXd::Zero(nv);
   x_ = Eigen::VectorXd::Zero(max_dimensions(sizes).n);
+  y_ = Eigen::VectorXd::Zero(max_dimensions(sizes).n);
   dyn_ = Eigen::MatrixXd::Zero(nv, max_dimensions(sizes).n);
   const int ny_max = max_dimensions(sizes).n;
   reg_cols_.assign(static_cast<std::size_t>(ny_max), 0);
   reg_rows_ = Eigen::MatrixXd::Zero(nv, ny_max);
+  reg_acc_ = Eigen::VectorXd::Zero(ny_max);
+  reg_in_set_.assign(static_cast<std::size_t>(ny_max), 0);
+  free_cache_ = std::make_unique<Cache>();
+  fixed_.assign(static_cast<std::size_t>(ny_max), 0);
+  keep_.assign(static_cast<std::size_t>(ny_max), 0);
+  bound_states_.assign(static_cast<std::size_t>(ny_max), 0);
+  ineq_states_.assign(static_cast<std::size_t>(max_dimensions(sizes).n_ineq), 0);
 }
 
 WholeBodyQp::~WholeBodyQp() = default;
@@ -213,40 +222,49 @@ void WholeBodyQp::torque_regularisation(const Eigen::Ref<const Eigen::MatrixXd>&
   const int na = static_cast<int>(Da.rows()), ny = static_cast<int>(Da.cols());
   const double rho = in_.tau_reg;
   auto& cols = reg_cols_;
+  auto& in_set = reg_in_set_;
   int r = 0;
   while (r < na) {
     int np = 0;
-    for (int c = 0; c < ny; ++c)
-      if (Da(r, c) != 0.0) cols[static_cast<std::size_t>(np++)] = c;
+    for (int c = 0; c < ny; ++c) {
+      const bool nz = Da(r, c) != 0.0;
+      in_set[static_cast<std::size_t>(c)] = nz;
+      if (nz) cols[static_cast<std::size_t>(np++)] = c;
+    }
     // extend the run while the next row has exactly that set (a subset would do, but would
-    // let an arm's rows join the torso's larger set)
+    // let an arm's rows join the torso's larger set): one pass over the row
     int e = r + 1;
     for (; e < na; ++e) {
-      int inside = 0;
-      for (int k = 0; k < np; ++k) inside += Da(e, cols[static_cast<std::size_t>(k)]) != 0.0;
-      if (inside != np) break;
       int total = 0;
-      for (int c = 0; c < ny; ++c) total += Da(e, c) != 0.0;
-      if (total != np) break;
+      bool inside = true;
+      for (int c = 0; c < ny && inside; ++c)
+        if (Da(e, c) != 0.0) {
+          ++total;
+          inside = in_set[static_cast<std::size_t>(c)] != 0;
+        }
+      if (!inside || total != np) break;
     }
-    // this run's rows on its columns, gathered (m x np, m ≤ a branch's joints), their Gram
-    // block added at cols × cols by plain loops (Eigen's set-up costs more than these sums)
+    // this run's rows on its columns, gathered row-major (m x np, m ≤ a branch's joints);
+    // for each column b its Gram column Σ_i G_ib G_i,[b, np) as axpys along the rows (the
+    // compiler vectorises them), then added at cols × cols
     const int m = e - r;
-    double* G = reg_rows_.data();  // column k of the run at G + k m
-    for (int k = 0; k < np; ++k)
-      for (int i = 0; i < m; ++i) G[k * m + i] = Da(r + i, cols[static_cast<std::size_t>(k)]);
+    double* G = reg_rows_.data();  // row i of the run at G + i np
+    double* acc = reg_acc_.data();
+    for (int i = 0; i < m; ++i)
+      for (int k = 0; k < np; ++k) G[i * np + k] = Da(r + i, cols[static_cast<std::size_t>(k)]);
     for (int b = 0; b < np; ++b) {
-      const double* gb = G + b * m;
       const int cb = cols[static_cast<std::size_t>(b)];
       double gh = 0.0;
-      for (int i = 0; i < m; ++i) gh += gb[i] * ha(r + i);
-      p.g(cb) += rho * gh;
-      for (int a = b; a < np; ++a) {
-        const double* ga = G + a * m;
-        double sum = 0.0;
-        for (int i = 0; i < m; ++i) sum += ga[i] * gb[i];
-        p.H(cols[static_cast<std::size_t>(a)], cb) += rho * sum;
+      for (int a = b; a < np; ++a) acc[a] = 0.0;
+      for (int i = 0; i < m; ++i) {
+        const double* gi = G + i * np;
+        const double gib = gi[b];
+        gh += gib * ha(r + i);
+        for (int a = b; a < np; ++a) acc[a] += gib * gi[a];
       }
+      p.g(cb) += rho * gh;
+      double* Hb = p.H.col(cb).data();
+      for (int a = b; a < np; ++a) Hb[cols[static_cast<std::size_t>(a)]] += rho * acc[a];
     }
     r = e;
   }
@@ -255,16 +273,19 @@ void WholeBodyQp::torque_regularisation(const Eigen::Ref<const Eigen::MatrixXd>&
 void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
   const int nv = L.nv, na = L.n_tau, ny = L.tau();
   p.dense_tail = L.lambda_first ? L.n_accel() : 0;
-  p.H.setZero();
+  // Only what is not overwritten below is zeroed: H's lower triangle (the upper one is its
+  // mirror, written last), the equality rows after the base's, the damper rows, D's object
+  // columns (its λ columns are all some contact's, its q̈ columns M).
+  for (int c = 0; c < ny; ++c) p.H.col(c).segment(c, ny - c).setZero();
   p.g.setZero();
-  p.A_eq.setZero();
+  p.A_eq.bottomRows(p.A_eq.rows() - 6).setZero();
   p.b_eq.setZero();
-  p.A.setZero();
+  p.A.bottomRows(p.A.rows() - na).setZero();
 
   // The robot dynamics M q̈ − Σ Jᵀ W λ + h = Sᵀ τ, rows [base; joints]: the 6 base rows are the
   // equalities (no actuation there), the joint rows *define* τ = D_a y + h_a.
   auto D = dyn_.leftCols(ny);
-  D.setZero();
+  D.middleCols(L.qdd_object(), L.n_object).setZero();
   D.middleCols(L.qdd(), nv) = in_.M;
   contact_force_columns(L, D);
   p.A_eq.topRows(6) = D.topRows(6);
@@ -279,10 +300,8 @@ void WholeBodyQp::assemble_reduced(const VariableLayout& L, qp::Problem& p) {
   p.u.head(na) = in_.tau_max - ha;
   // τ regularisation ½ ρ ‖D_a y + h_a‖²: H += ρ D_aᵀ D_a (lower triangle, mirrored), g += ρ D_aᵀ
   // h_a, on D_a's non-zeros only (torque_regularisation below).
-  if (in_.tau_reg > 0.0 && na > 0) {
-    torque_regularisation(Da, ha, p);
-    p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
-  }
+  if (in_.tau_reg > 0.0 && na > 0) torque_regularisation(Da, ha, p);
+  p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
   // Collision velocity dampers after the torque rows (inactive rows left free).
   for (int k = 0; k < static_cast<int>(p.A.rows()) - na; ++k) {
     if (k < in_.n_dampers) {
@@ -318,7 +337,12 @@ qp::Result WholeBodyQp::solve() {
   const bool changed =
       p != problem_ || reduced != problem_reduced_ || problem_layout_.n_object != L.n_object ||
       problem_layout_.n_contacts != L.n_contacts || problem_layout_.lambda_size != L.lambda_size;
-  if (changed) solver_.reset_working_set();
+  if (changed) {
+    solver_.reset_working_set();
+    std::fill(fixed_.begin(), fixed_.end(), 0);
+    std::fill(bound_states_.begin(), bound_states_.end(), 0);
+    std::fill(ineq_states_.begin(), ineq_states_.end(), 0);
+  }
   problem_ = p;
   problem_layout_ = L;
   problem_reduced_ = reduced;
@@ -326,12 +350,14 @@ qp::Result WholeBodyQp::solve() {
     assemble_reduced(L, *p);
   else
     assemble(L, *p);
-  const qp::Result r = solver_.solve(*p);
+  auto y = y_.head(d.n);
+  fixed_count_ = 0;
+  rounds_ = 1;
+  const qp::Result r = reduced ? solve_without_fixed_forces(L, *p, y) : solver_.solve(*p);
   if (r.status == qp::Status::Optimal) {
     layout_ = make_layout(false);  // x_ is in eq. (18)'s order
     if (reduced) {
       const int na = L.n_tau, nacc = L.n_accel();
-      const auto y = solver_.x();
       x_.head(nacc) = y.segment(L.qdd(), nacc);
       x_.segment(layout_.lambda(), L.n_lambda) = y.segment(L.lambda(), L.n_lambda);
       x_.segment(layout_.tau(), na).noalias() = p->A.topRows(na) * y;
@@ -342,6 +368,124 @@ qp::Result WholeBodyQp::solve() {
   }
   if (g_observer != nullptr) g_observer(*this, r, g_observer_user);
   return r;
+}
+
+void WholeBodyQp::load_states(int nk, int n_ineq) {
+  for (int i = 0; i < n_ineq; ++i)
+    solver_.set_ineq_state(i, static_cast<qp::RowState>(ineq_states_[static_cast<std::size_t>(i)]));
+  for (int b = 0; b < nk; ++b) {
+    const auto j = static_cast<std::size_t>(keep_[static_cast<std::size_t>(b)]);
+    solver_.set_bound_state(b, static_cast<qp::RowState>(bound_states_[j]));
+  }
+}
+
+void WholeBodyQp::store_states(int nk, int n_ineq) {
+  for (int i = 0; i < n_ineq; ++i)
+    ineq_states_[static_cast<std::size_t>(i)] = static_cast<signed char>(solver_.ineq_state(i));
+  for (int b = 0; b < nk; ++b) {
+    const auto j = static_cast<std::size_t>(keep_[static_cast<std::size_t>(b)]);
+    bound_states_[j] = static_cast<signed char>(solver_.bound_state(b));
+  }
+}
+
+qp::Result WholeBodyQp::solve_without_fixed_forces(const VariableLayout& L, const qp::Problem& p,
+                                                   Eigen::Ref<Eigen::VectorXd> y) {
+  // Most friction-cone generators are unused (at λ_j = 0) in a held stance: 49 of 64 on the
+  // carry's four contacts. As rows of the dual working set each costs a solve with the factor
+  // of H and a row of the working set's Gram factor over the 42 dense accelerations, more
+  // than the equalities together. Fixed at 0 and taken out (their columns dropped: b_eq, l, u
+  // need no shift since they are 0), the QP on the free variables has the same optimum iff
+  // the fixed ones' bound multipliers have the sign of an active lower bound, −∇_j L ≤ 0,
+  // with ∇L = Hx + g + A_eqᵀy_eq + Aᵀy the full problem's Lagrangian gradient; those failing
+  // it are freed and the free problem solved again (warm), so the optimum is the full one's.
+  const qp::Dimensions d = p.dimensions();
+  const int n = d.n, nl = L.n_lambda, lam0 = L.lambda();
+  qp::Result total;
+  total.status = qp::Status::IterationLimit;
+  constexpr int kRounds = 4;
+  rounds_ = 0;
+  for (int round = 0; round <= kRounds; ++round) {
+    ++rounds_;
+    int nk = 0;
+    const bool last = round == kRounds;  // give up eliminating: the full problem
+    for (int j = 0; j < n; ++j)
+      if (last || j < lam0 || j >= lam0 + nl || !fixed_[static_cast<std::size_t>(j)])
+        keep_[static_cast<std::size_t>(nk++)] = j;
+    qp::Result r;
+    if (nk == n) {  // nothing fixed: the problem itself
+      load_states(nk, d.n_ineq);
+      r = solver_.solve(p);
+      if (r.status == qp::Status::Optimal) y = solver_.x();
+    } else {
+      qp::Dimensions dr = d;
+      dr.n = nk;
+      qp::Problem& q = *free_cache_->get(dr);
+      q.dense_tail = p.dense_tail;
+      for (int b = 0; b < nk; ++b) {
+        const int jb = keep_[static_cast<std::size_t>(b)];
+        const double* src = p.H.col(jb).data();
+        double* dst = q.H.col(b).data();
+        for (int a = b; a < nk; ++a) dst[a] = src[keep_[static_cast<std::size_t>(a)]];
+        q.A_eq.col(b) = p.A_eq.col(jb);
+        q.A.col(b) = p.A.col(jb);
+        q.g[b] = p.g[jb];
+        q.lb[b] = p.lb[jb];
+        q.ub[b] = p.ub[jb];
+      }
+      q.b_eq = p.b_eq;
+      q.l = p.l;
+      q.u = p.u;
+      load_states(nk, d.n_ineq);
+      r = solver_.solve(q);
+      if (r.status == qp::Status::Optimal) {
+        y.setZero();
+        const auto xr = solver_.x();
+        for (int b = 0; b < nk; ++b) y[keep_[static_cast<std::size_t>(b)]] = xr[b];
+      }
+    }
+    total.iterations += r.iterations;
+    total.solve_ms += r.solve_ms;
+    total.status = r.status;
+    total.message = r.message;
+    total.objective = r.objective;
+    if (r.status != qp::Status::Optimal) {
+      if (nk == n) return total;  // the full problem's own failure
+      std::fill(fixed_.begin(), fixed_.end(), 0);
+      round = kRounds - 1;  // next round: the full problem
+      continue;
+    }
+    store_states(nk, d.n_ineq);
+    // the fixed forces' multipliers from the full problem's stationarity
+    int freed = 0;
+    if (nk < n) {
+      const auto y_eq = solver_.y_eq();
+      const auto y_in = solver_.y_ineq();
+      for (int j = lam0; j < lam0 + nl; ++j) {
+        if (!fixed_[static_cast<std::size_t>(j)]) continue;
+        const double hx = p.H.col(j).dot(y), ae = p.A_eq.col(j).dot(y_eq),
+                     ai = p.A.col(j).dot(y_in);
+        const double grad = hx + p.g[j] + ae + ai;
+        const double scale =
+            std::max({1.0, std::abs(hx), std::abs(p.g[j]), std::abs(ae), std::abs(ai)});
+        if (grad < -1e-10 * scale) {  // wants λ_j > 0: free it
+          fixed_[static_cast<std::size_t>(j)] = 0;
+          bound_states_[static_cast<std::size_t>(j)] = 0;
+          ++freed;
+        } else {
+          bound_states_[static_cast<std::size_t>(j)] =
+              static_cast<signed char>(qp::RowState::Lower);
+        }
+      }
+    }
+    fixed_count_ = n - nk;
+    if (freed > 0) continue;
+    // the next cycle fixes every force now at its bound
+    for (int j = lam0; j < lam0 + nl; ++j)
+      fixed_[static_cast<std::size_t>(j)] = bound_states_[static_cast<std::size_t>(j)] ==
+                                            static_cast<signed char>(qp::RowState::Lower);
+    return total;
+  }
+  return total;
 }
 
 const qp::Problem& WholeBodyQp::problem() const {

@@ -136,6 +136,11 @@ class WholeBodyQp {
   Eigen::Ref<const Eigen::VectorXd> tau() const { return x_.segment(layout_.tau(), layout_.n_tau); }
   /// Contact i's wrench on the robot, in its contact frame (W_i λ_i).
   Vector6d contact_wrench(int i) const;
+  /// Forces λ_j fixed at 0 (taken out of the problem) in the last solve's final round, and the
+  /// number of rounds it took (1 when the fixed ones predicted from the previous cycle all had
+  /// bound multipliers of the right sign); 0 / 1 for eq. (18).
+  int fixed_forces() const { return fixed_count_; }
+  int elimination_rounds() const { return rounds_; }
   /// Describes equality row r of the last problem in words ("dynamics row 3", "contact 1 row 2").
   const char* describe_equality(int r) const;
 
@@ -159,6 +164,17 @@ class WholeBodyQp {
   void torque_regularisation(const Eigen::Ref<const Eigen::MatrixXd>& Da,
                              const Eigen::Ref<const Eigen::VectorXd>& ha, qp::Problem& p);
 
+  // The reduced QP solved on its free variables: the forces λ_j predicted at their bound 0
+  // (fixed_, from the last cycle) are taken out; the others' solution is checked against the
+  // full problem's multipliers and re-solved with the wrongly fixed ones freed. Writes the
+  // full-size solution to y (p's variables).
+  qp::Result solve_without_fixed_forces(const VariableLayout& L, const qp::Problem& p,
+                                        Eigen::Ref<Eigen::VectorXd> y);
+  // Sets the solver's warm start for a problem on the variables keep_[0, nk) from the states
+  // recorded in full indexing, and records them back after a solve.
+  void load_states(int nk, int n_ineq);
+  void store_states(int nk, int n_ineq);
+
   WholeBodySizes sizes_;
   WholeBodyInput in_;
   VariableLayout layout_;
@@ -170,9 +186,19 @@ class WholeBodyQp {
   bool problem_reduced_ = false;   // *problem_ is the reduced QP
   Eigen::MatrixXd dyn_;  // (nv x max n) robot dynamics [M, 0, −Jᵀ W] of the reduced QP
   Eigen::VectorXd x_;    // (max n) last successful solution
+  Eigen::VectorXd y_;    // (max n) the last solve's solution on the problem's variables
   // torque_regularisation's workspace: a run's column set and its rows gathered
-  std::vector<int> reg_cols_;  // (max n)
-  Eigen::MatrixXd reg_rows_;   // (nv x max n)
+  std::vector<int> reg_cols_;     // (max n)
+  Eigen::MatrixXd reg_rows_;      // (nv x max n)
+  Eigen::VectorXd reg_acc_;       // (max n) one Gram column
+  std::vector<char> reg_in_set_;  // (max n) columns of the run
+  // force elimination (solve_without_fixed_forces), in the reduced QP's full indexing
+  std::unique_ptr<Cache> free_cache_;      // problems on the free variables, one per size
+  std::vector<char> fixed_;                // (max n) λ_j fixed at 0 in the next solve
+  std::vector<int> keep_;                  // (max n) free variable → full index
+  std::vector<signed char> bound_states_;  // (max n) last bound states, full indexing
+  std::vector<signed char> ineq_states_;   // (max n_ineq) last row states
+  int fixed_count_ = 0, rounds_ = 1;
 };
 
 }  // namespace corniche::wholebody

@@ -9,7 +9,9 @@
 //
 // Time: manual, around solve() only (copying the recorded input in is not the controller's
 // cost). Counters: iterations (working-set changes per solve), n, n_eq (mean sizes),
-// four_contacts (fraction of cycles with feet and palms in contact).
+// four_contacts (fraction of cycles with feet and palms in contact), fixed_forces / rounds (mean
+// forces taken out as idle and solver rounds per cycle: WholeBodyQp::fixed_forces and
+// elimination_rounds).
 // carry_qp_record (this file with CORNICHE_CARRY_RECORD, linking the server's worlds) records;
 // carry_qp_bench (the whole-body library only) replays a recording from CORNICHE_CARRY_FILE.
 // The recorded window: CORNICHE_CARRY_SKIP / CORNICHE_CARRY_KEEP (cycles) override the defaults.
@@ -211,7 +213,7 @@ void BM_CarryQp(benchmark::State& state) {
   }
   cw::WholeBodyQp qp(rec.sizes);
   std::size_t i = 0;
-  double iterations = 0.0, n = 0.0, n_eq = 0.0, four = 0.0, solves = 0.0;
+  double iterations = 0.0, n = 0.0, n_eq = 0.0, four = 0.0, solves = 0.0, fixed = 0.0, rounds = 0.0;
   for (auto _ : state) {
     qp.input() = rec.inputs[i];
     qp.input().eliminate_torques = state.range(0) != 0;
@@ -225,6 +227,8 @@ void BM_CarryQp(benchmark::State& state) {
       return;
     }
     iterations += r.iterations;
+    fixed += qp.fixed_forces();
+    rounds += qp.elimination_rounds();
     n += static_cast<double>(qp.problem().H.rows());
     n_eq += static_cast<double>(qp.problem().A_eq.rows());
     four += qp.input().n_contacts >= 4 ? 1.0 : 0.0;
@@ -234,15 +238,20 @@ void BM_CarryQp(benchmark::State& state) {
   state.counters["n"] = n / solves;
   state.counters["n_eq"] = n_eq / solves;
   state.counters["four_contacts"] = four / solves;
+  state.counters["fixed_forces"] = fixed / solves;
+  state.counters["rounds"] = rounds / solves;
 }
 BENCHMARK(BM_CarryQp)->Arg(1)->Arg(0)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 // The reduced QP's solution against eq. (18)'s on every recorded input (not a timing):
-// max_rel_diff = max over cycles of ‖x_reduced − x_full‖∞ / (1 + ‖x_full‖∞) over q̈, q̈_o, λ, τ.
+// max_rel_diff = max over cycles of ‖x_reduced − x_full‖∞ / (1 + ‖x_full‖∞) over q̈, q̈_o, λ, τ;
+// max_rel_diff_whole: the reduced QP (solved with its idle forces taken out) against the same
+// assembled problem solved whole by a second, warm solver, on [λ, q̈, q̈_o].
 void BM_CarryQpAgreement(benchmark::State& state) {
   const Recording& rec = carry_recording();
   cw::WholeBodyQp reduced(rec.sizes), full(rec.sizes);
-  double worst = 0.0;
+  std::unique_ptr<corniche::qp::Solver> whole;
+  double worst = 0.0, worst_whole = 0.0;
   for (auto _ : state) {
     for (const cw::WholeBodyInput& in : rec.inputs) {
       reduced.input() = in;
@@ -259,9 +268,30 @@ void BM_CarryQpAgreement(benchmark::State& state) {
       const int n = full.layout().n();
       worst = std::max(worst, (a.head(n) - b.head(n)).lpNorm<Eigen::Infinity>() /
                                   (1.0 + b.head(n).lpNorm<Eigen::Infinity>()));
+      const corniche::qp::Problem& p = reduced.problem();
+      if (!whole) {  // sized for the largest reduced problem of these sizes
+        const cw::WholeBodySizes& z = rec.sizes;
+        corniche::qp::Dimensions d;
+        d.n = z.max_contacts * z.max_generators + z.nv + 6;
+        d.n_eq = 12 + 6 * z.max_contacts;
+        d.n_ineq = z.nv - 6 + z.max_dampers;
+        whole = std::make_unique<corniche::qp::Solver>(d);
+      }
+      if (whole->solve(p).status != corniche::qp::Status::Optimal) {
+        state.SkipWithError("the whole reduced problem failed");
+        return;
+      }
+      const cw::VariableLayout& L = reduced.layout();
+      Eigen::VectorXd y(p.dimensions().n);
+      y.head(L.n_lambda) = a.segment(L.lambda(), L.n_lambda);
+      y.tail(L.n_accel()) = a.head(L.n_accel());
+      const auto w = whole->x();
+      worst_whole = std::max(
+          worst_whole, (y - w).lpNorm<Eigen::Infinity>() / (1.0 + w.lpNorm<Eigen::Infinity>()));
     }
   }
   state.counters["max_rel_diff"] = worst;
+  state.counters["max_rel_diff_whole"] = worst_whole;
 }
 BENCHMARK(BM_CarryQpAgreement)->Iterations(1)->Unit(benchmark::kMillisecond);
 

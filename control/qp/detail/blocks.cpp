@@ -6,6 +6,26 @@
 #include "control/qp/detail/cholesky.hpp"
 
 namespace corniche::qp::detail {
+namespace {
+
+// Strip width of the blocked products: Eigen's packing buffers (inner x outer strips of 32 by
+// ≤ 500 rows) stay on the stack, so nothing allocates.
+constexpr int kStrip = 32;
+
+// Y ← T⁻¹ Y, T lower triangular (m x m), Y (m x c) with c ≤ kStrip: diagonal blocks of kStrip
+// solved in place, the rows below updated by one product each.
+void lower_solve(const Eigen::Ref<const Eigen::MatrixXd>& T, Eigen::Ref<Eigen::MatrixXd> Y) {
+  const int m = static_cast<int>(T.rows());
+  for (int i = 0; i < m; i += kStrip) {
+    const int w = std::min(kStrip, m - i);
+    T.block(i, i, w, w).triangularView<Eigen::Lower>().solveInPlace(Y.middleRows(i, w));
+    if (i + w < m)
+      Y.middleRows(i + w, m - i - w).noalias() -=
+          T.block(i + w, i, m - i - w, w) * Y.middleRows(i, w);
+  }
+}
+
+}  // namespace
 
 Blocks::Blocks(int max_n) {
   segs_.reserve(static_cast<size_t>(std::max(max_n, 1)));
@@ -91,7 +111,6 @@ int Blocks::cholesky(Eigen::Ref<Eigen::MatrixXd> A) const {
     // border rows of this block: L_Bs = S_Bs L_ss⁻ᵀ, then S_BB −= L_Bs L_Bsᵀ (lower part, in
     // strips of kStrip columns and of kStrip inner columns: Eigen's product buffers stay on
     // the stack)
-    constexpr int kStrip = 32;
     auto LBs = A.block(b, s.begin, nb, len);
     if (s.diagonal) {
       LBs.array().rowwise() /= A.diagonal().segment(s.begin, len).transpose().array();
@@ -139,6 +158,40 @@ void Blocks::forward(const Eigen::Ref<const Eigen::MatrixXd>& L, double* y, int 
     if (s.begin < b && into_border && coupled_[k] && !ys.isZero(0.0)) {
       Eigen::Map<Eigen::VectorXd> yb(y + b, nb);
       yb.noalias() -= L.block(b, a, nb, e - a) * ys;
+    }
+  }
+}
+
+void Blocks::forward_columns(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                             Eigen::Ref<Eigen::MatrixXd> Y, const int* lo, char* touch) const {
+  const int k = static_cast<int>(Y.cols());
+  const int b = border_, nb = n_ - border_;
+  for (int q = 0; q < static_cast<int>(segs_.size()); ++q) {
+    const Segment& s = segs_[q];
+    const int len = s.end - s.begin;
+    char* t = touch + static_cast<std::ptrdiff_t>(q) * k;
+    for (int j = 0; j < k; ++j) t[j] = lo[j] < s.end && !Y.col(j).segment(s.begin, len).isZero(0.0);
+    const bool pass_on = s.begin < b && coupled_[q];
+    for (int j0 = 0; j0 < k;) {
+      if (!t[j0]) {
+        ++j0;
+        continue;
+      }
+      int j1 = j0 + 1;
+      while (j1 < k && t[j1] && j1 - j0 < kStrip) ++j1;
+      auto Ys = Y.block(s.begin, j0, len, j1 - j0);
+      if (s.diagonal)
+        Ys.array().colwise() /= L.diagonal().segment(s.begin, len).array();
+      else
+        lower_solve(L.block(s.begin, s.begin, len, len), Ys);
+      // a leading block passes its part on to the border, as forward() does
+      if (pass_on)
+        for (int i = 0; i < len; i += kStrip) {
+          const int w = std::min(kStrip, len - i);
+          Y.block(b, j0, nb, j1 - j0).noalias() -=
+              L.block(b, s.begin + i, nb, w) * Ys.middleRows(i, w);
+        }
+      j0 = j1;
     }
   }
 }

@@ -53,6 +53,14 @@ class Blocks {
   void forward(const Eigen::Ref<const Eigen::MatrixXd>& L, double* y, int lo, int hi) const;
   /// y ← L⁻ᵀ y (y of size n).
   void backward(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::VectorXd> y) const;
+  /// Y ← L⁻¹ Y for the k columns of Y (n x k): column j is read from row lo[j] on (zero from
+  /// the start of that row's segment, stale above it) and written only on the segments it
+  /// touches. Columns are taken in runs of adjacent columns non-zero on a segment, so each
+  /// segment costs a few matrix products instead of one triangular solve per column (the same
+  /// arithmetic as forward(), summed in another order). touch (segment_count() x k, column
+  /// major by segment: touch[s k + j]) receives whether column j is non-zero on segment s.
+  void forward_columns(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> Y,
+                       const int* lo, char* touch) const;
 
  private:
   std::vector<Segment> segs_;  // (≤ max_n)

@@ -60,6 +60,46 @@ void GramLdl::coefficients(double* c) const {
   back_substitute(L_, size_, c);
 }
 
+int GramLdl::factor(Eigen::Ref<Eigen::MatrixXd> G, double tol, int cap, char* keep) {
+  const int k = static_cast<int>(G.rows());
+  size_ = 0;
+  fwd_valid_ = 0;
+  // right-looking LDLᵀ on the columns of G (each trailing update one contiguous column axpy);
+  // a skipped row is never a pivot, so the kept rows' factor is that of their own Gram matrix
+  double* s = work_.data();  // ‖m_j‖², the scale of the dependence test
+  for (int j = 0; j < k; ++j) s[j] = G(j, j);
+  int kept = 0;
+  for (int j = 0; j < k; ++j) {
+    if (!keep[j]) continue;
+    const double d = G(j, j);
+    if (kept == cap || !(d > tol * s[j])) {
+      keep[j] = 0;
+      continue;
+    }
+    ++kept;
+    const int r = k - j - 1;
+    if (r == 0) continue;
+    auto l = G.col(j).tail(r);
+    l /= d;
+    for (int c = j + 1; c < k; ++c)
+      if (keep[c]) G.col(c).segment(c, k - c).noalias() -= (l[c - j - 1] * d) * l.tail(k - c);
+  }
+  // gather the kept rows into the row-major factor
+  int p = 0;
+  for (int j = 0; j < k; ++j) {
+    if (!keep[j]) continue;
+    double* Lp = L_.row(p).data();
+    int q = 0;
+    for (int i = 0; i < j; ++i)
+      if (keep[i]) Lp[q++] = G(j, i);
+    Lp[p] = 1.0;
+    D_[p] = G(j, j);
+    ++p;
+  }
+  size_ = kept;
+  return kept;
+}
+
 void GramLdl::remove(int k) {
   const int n = size_;
   fwd_valid_ = std::min(fwd_valid_, k);  // rows from k on change

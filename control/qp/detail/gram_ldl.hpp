@@ -24,6 +24,12 @@ class GramLdl {
   void append();
   /// c = G⁻¹ r for the prepared r (size()): m ≈ M_Wᵀ c when m is dependent.
   void coefficients(double* c) const;
+  /// Factorises an empty factor's rows at once from their Gram matrix G (k x k ≤ capacity,
+  /// lower triangle read, overwritten), in order, as k appends would: a row whose pivot is not
+  /// above tol·G_jj (dependent on the rows kept before it), or beyond the first `cap` kept
+  /// rows, is skipped. keep (k): on entry 1 for the rows to consider, on return 1 for the
+  /// rows kept, which become the factor's rows in their order. Returns the number kept.
+  int factor(Eigen::Ref<Eigen::MatrixXd> G, double tol, int cap, char* keep);
   /// Removes row k (0 ≤ k < size()) by a rank-one update of the trailing factor.
   void remove(int k);
   /// b ← G⁻¹ b in place (size()).

@@ -336,5 +336,66 @@ TEST(Solver, BlockDiagonalHessianWithANegativeOrZeroBlock) {
   EXPECT_LE(kkt_residuals(q, t.x(), t.y_eq(), t.y_ineq(), t.y_bounds()).max(), 1e-9);
 }
 
+// The working set rebuilt at once (Settings::blocked_rebuild: blocked triangular solve, Gram
+// product and LDLᵀ) against row-by-row appends, on arrowhead and dense problems whose H
+// changes each step (so each solve rebuilds from the last working set), with a duplicated
+// equality (dependent: the blocked rebuild falls back) and a duplicated active inequality set
+// active by hand (dependent: dropped). Both solvers must keep the same rows and agree to
+// rounding; KKT residuals certify each.
+TEST(Solver, BlockedRebuildKeepsTheRowsAndTheSolutionOfRowByRowAppends) {
+  std::mt19937 rng(5);
+  const Dimensions dims[] = {{100, 36, 60}, {60, 20, 40}, {40, 8, 30}};
+  int dependent_ineq = 0;
+  for (const Dimensions& d : dims) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const int nacc = d.n * 2 / 5;
+      testing::KnownQp k = testing::random_known_qp(
+          d, 1e2, 0.5, rng, [&](Problem& p) { arrowhead_shape(p, nacc, rng); });
+      Problem& p = k.problem;
+      p.dense_tail = trial % 3 == 2 ? 0 : nacc;
+      if (trial % 3 == 1) {  // a dependent equality: row 1 repeats row 0
+        p.A_eq.row(1) = p.A_eq.row(0);
+        p.b_eq[1] = p.b_eq[0];
+      }
+      Settings blocked, rows;
+      blocked.blocked_rebuild = true;
+      rows.blocked_rebuild = false;
+      Solver a(d, blocked), b(d, rows);
+      ASSERT_EQ(a.solve(p).status, Status::Optimal);
+      ASSERT_EQ(b.solve(p).status, Status::Optimal);
+      const Eigen::MatrixXd H0 = p.H;
+      for (int step = 1; step <= 4; ++step) {
+        p.H = H0 * (1.0 + 0.05 * step);  // a new factor: both rebuild from their working set
+        p.g *= 1.0 + 0.01 * step;
+        if (step == 3) {  // an active row repeated by hand in both warm starts
+          for (int i = 0; i + 1 < d.n_ineq; ++i) {
+            if (a.ineq_state(i) == RowState::Inactive) continue;
+            p.A.row(i + 1) = p.A.row(i);
+            p.l[i + 1] = p.l[i];
+            p.u[i + 1] = p.u[i];
+            for (Solver* s : {&a, &b}) {
+              s->set_ineq_state(i, a.ineq_state(i));
+              s->set_ineq_state(i + 1, a.ineq_state(i));
+            }
+            ++dependent_ineq;
+            break;
+          }
+        }
+        const Result ra = a.solve(p), rb = b.solve(p);
+        ASSERT_EQ(ra.status, Status::Optimal) << ra.message;
+        ASSERT_EQ(rb.status, Status::Optimal) << rb.message;
+        EXPECT_EQ(ra.iterations, rb.iterations) << "n=" << d.n << " trial " << trial;
+        const double scale = 1.0 + b.x().lpNorm<Eigen::Infinity>();
+        EXPECT_LT((a.x() - b.x()).lpNorm<Eigen::Infinity>() / scale, 1e-10)
+            << "n=" << d.n << " trial " << trial << " step " << step;
+        for (int i = 0; i < d.n_ineq; ++i) EXPECT_EQ(a.ineq_state(i), b.ineq_state(i));
+        for (int i = 0; i < d.n; ++i) EXPECT_EQ(a.bound_state(i), b.bound_state(i));
+        EXPECT_LE(kkt_residuals(p, a.x(), a.y_eq(), a.y_ineq(), a.y_bounds()).max(), 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(dependent_ineq, 0);
+}
+
 }  // namespace
 }  // namespace corniche::qp

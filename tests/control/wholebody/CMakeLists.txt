@@ -13,3 +13,4 @@ if(TARGET corniche_sim)
     SOURCES collision_closed_loop_test.cpp LIBS corniche_wholebody corniche_sim
     LABELS closed_loop TIMEOUT 600)
 endif()
+corniche_add_test(NAME wholebody_qp_test SOURCES wholebody_qp_test.cpp LIBS corniche_wholebody)
