@@ -33,16 +33,17 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
 //     (23.6 s), momentum_from_plan false (server 19.0 s), soles 1 cm inset (server 37.7 s).
 //     jvrc1.yaml's momentum_xy 0.3 (the posture engineer's finding for JVRC-1's flat walk: at 1
 //     the L = 0 task takes L̇x out of the vertical force in single support) completes it.
-// Measured 13 Dec 18:40 (build of the working tree), defaults + jvrc1.yaml's controller section:
-// this gtest completes (74.81 s, CoM RMS 1.3 mm, max 12 mm, no fall, no unplanned touch) with
-// friction violations 3964/163205 = 2.4 % > 1 %; the server run (enabled,
-// server_core_until_done_jvrc1_corniche) 74.8 s, 1.24 mm, 0.005 %; with
-// assets/controller/eq18_1khz.yaml the server falls at 67.2 s (QP infeasible). The gtest's
+// Measured 13 Dec 19:00 (clean worktree of 48192a4 + 6e29622's files), defaults + jvrc1.yaml's
+// controller section: this gtest completes (74.81 s, CoM RMS 1.3 mm, max 12 mm, no fall, no
+// unplanned touch) with friction violations 3964/163205 = 2.4 % > 1 %; the server run (enabled,
+// server_core_until_done_jvrc1_corniche) 74.8 s, 1.24 mm, 0.004 %; with
+// assets/controller/eq18_1khz.yaml the server stops at 74.4 s of 74.8 (QP infeasible; 67.2 s in
+// an earlier build: the end is fragile at 1 kHz). The gtest's
 // violations are the soles' CoP: sampled every 0.1 s, 15-20 % of the soles' samples lie 1-3 mm
 // outside the described polygon (y +-0.038 / 0.040, 3 mm inset from the hull's +-0.042),
 // mostly single supports, where the QP keeps the CoP on the sole's inner edge and the foot
 // rolls onto its physical edge. The server's figure only checks the Coulomb cone with the
-// terrain's μ (server/core/loop.cpp outside_cone), not the CoP, hence 0.005 %. Next: keep the
+// terrain's μ (server/core/loop.cpp outside_cone), not the CoP, hence 0.004 %. Next: keep the
 // QP's CoP off the edge (a CoP margin between the QP's polygon and the described one).
 TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
   SKIP_WITHOUT_JVRC();
