@@ -71,4 +71,22 @@ double signed_distance(const Object& o, const Eigen::Vector3d& p_world) {
   return box_distance(o.pose, o.size, p_world);
 }
 
+bool inside_convex_polygon(const Eigen::Vector2d& p,
+                           const Eigen::Ref<const Eigen::Matrix2Xd>& vertices, double margin) {
+  const int n = static_cast<int>(vertices.cols());
+  if (n < 3) return true;
+  double area2 = 0.0;  // twice the signed area: its sign is the polygon's orientation
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d a = vertices.col(k), b = vertices.col((k + 1) % n);
+    area2 += a.x() * b.y() - a.y() * b.x();
+  }
+  const double orient = area2 >= 0.0 ? 1.0 : -1.0;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d a = vertices.col(k), e = vertices.col((k + 1) % n) - a;
+    const double cross = e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x());
+    if (orient * cross < -margin * e.norm()) return false;  // farther than margin outside edge k
+  }
+  return true;
+}
+
 }  // namespace corniche::scene

@@ -21,4 +21,10 @@ double signed_distance(const Terrain& t, const Eigen::Vector3d& p_world);
 /// Signed distance from a world point to the surface of an object box at its scene pose.
 double signed_distance(const Object& o, const Eigen::Vector3d& p_world);
 
+/// Whether a point of a contact's plane (e.g. its measured centre of pressure) lies in the
+/// convex polygon `vertices` (2 x n, either orientation), `margin` m of slack outward. A polygon
+/// of fewer than 3 vertices (a point or line contact) has no such condition: true.
+bool inside_convex_polygon(const Eigen::Vector2d& p,
+                           const Eigen::Ref<const Eigen::Matrix2Xd>& vertices, double margin);
+
 }  // namespace corniche::scene

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "control/scene/geometry.hpp"
+
 namespace corniche::wholebody {
 
 namespace {
@@ -45,24 +47,10 @@ bool wrench_in_contact_cone(const Eigen::Matrix<double, 6, 1>& w,
   if (fz <= 0.0) return false;
   const double scale = tol * std::max(fz, 1.0);
   if (std::hypot(w(0), w(1)) > mu * fz + scale) return false;
-  const int nv = static_cast<int>(vertices.cols());
-  if (nv < 3) return true;  // a point (or line) contact: no CoP condition beyond its support
   // CoP of a planar contact about the frame origin: (-m_y, m_x) / f_z.
   const Eigen::Vector2d cop(-w(4) / fz, w(3) / fz);
-  double area2 = 0.0;
-  for (int k = 0; k < nv; ++k) {
-    const Eigen::Vector2d a = vertices.col(k), b = vertices.col((k + 1) % nv);
-    area2 += a.x() * b.y() - a.y() * b.x();
-  }
-  const double orient = area2 >= 0.0 ? 1.0 : -1.0;
   const double len_tol = tol * 10.0 + 1e-4;  // metres of slack on the CoP (sensor noise)
-  for (int k = 0; k < nv; ++k) {
-    const Eigen::Vector2d a = vertices.col(k), b = vertices.col((k + 1) % nv);
-    const Eigen::Vector2d e = b - a;
-    const double cross = e.x() * (cop.y() - a.y()) - e.y() * (cop.x() - a.x());
-    if (orient * cross < -len_tol * e.norm()) return false;
-  }
-  return true;
+  return scene::inside_convex_polygon(cop, vertices, len_tol);
 }
 
 }  // namespace corniche::wholebody

@@ -28,25 +28,35 @@ void fnv_pose(std::uint64_t& h, const scene::Pose& p) {
   fnv(h, p.orientation.coeffs().data(), 4 * sizeof(double));
 }
 
-// Friction cone of a loaded contact: |f_t| <= mu f_n about the robot surface's normal (its
-// contact frame's z, from the environment into the robot: a terrain's surface normal, or the
-// side of a box a palm squeezes), mu that of the terrain element or object, with a small slack
-// for the simulator's solver. Touches under kLoadedContact N (a sole landing or lifting) are not
-// samples, as in the closed-loop tests (tests/closed_loop/run_scene.hpp).
+// Friction cone and CoP polygon of a loaded contact (the friction_violation_ratio):
+// |f_t| <= mu f_n about the robot surface's normal (its contact frame's z, from the environment
+// into the robot: a terrain's surface normal, or the side of a box a palm squeezes), mu the
+// smaller of the robot surface's and the terrain element's or object's (what the simulator
+// combines and the stances plan with: control/stance/from_scene.cpp), with a small slack for
+// the simulator's solver; and the centre
+// of pressure inside the surface's polygon, with the closed-loop tests' 1 cm slack
+// (wholebody::wrench_in_contact_cone at tol 1e-3, tests/closed_loop/run_scene.hpp). Touches
+// under kLoadedContact N (a sole landing or lifting) are not samples, as in those tests.
 constexpr double kLoadedContact = 20.0;
+constexpr double kCopMargin = 0.0101;  // m
 
-/// -1: not a loaded contact sample; 0: inside its cone; 1: outside.
-int outside_cone(const scene::Scene& s, const ContactWrench& w) {
-  double mu = 1.0;
+/// -1: not a loaded contact sample; 0: inside its cone and polygon; 1: outside. `polygon`
+/// (2 x n, the surface frame's x, y) may be empty: no CoP condition; `surface_mu` that of the
+/// robot surface.
+int outside_contact_cone(const scene::Scene& s, const ContactWrench& w,
+                         const Eigen::Matrix2Xd& polygon, double surface_mu) {
+  double mu = surface_mu;
   if (const scene::Terrain* t = s.find_terrain(w.environment_surface); t != nullptr)
-    mu = t->friction;
+    mu = std::min(mu, t->friction);
   else if (const scene::Object* o = s.find_object(w.environment_surface); o != nullptr)
-    mu = o->friction;
-  const Eigen::Vector3d n = w.pose.orientation * Eigen::Vector3d::UnitZ();
-  const double fn = w.force.dot(n);
+    mu = std::min(mu, o->friction);
+  const Eigen::Matrix3d R = w.pose.orientation.toRotationMatrix();
+  const Eigen::Vector3d f = R.transpose() * w.force, m = R.transpose() * w.torque;
+  const double fn = f.z();
   if (fn < kLoadedContact) return -1;
-  const double ft = (w.force - fn * n).norm();
-  return ft > mu * fn * 1.01 + 1e-3 ? 1 : 0;
+  if (f.head<2>().norm() > mu * fn * 1.01 + 1e-3) return 1;
+  const Eigen::Vector2d cop(-m.y() / fn, m.x() / fn);  // about the frame origin
+  return scene::inside_convex_polygon(cop, polygon, kCopMargin) ? 0 : 1;
 }
 
 }  // namespace
@@ -104,6 +114,7 @@ struct Loop::Impl {
   double initial_height = 1.0, ground_z = 0.0;
   double com_err_sq = 0.0;
   std::uint64_t com_samples = 0, contact_steps = 0, cone_violations = 0;
+  std::vector<Eigen::Matrix2Xd> surface_polygons;  // (n_surfaces) layout order, set at install
 
   Impl(Loop& s, LoopConfig c, WorldFactory f, const std::filesystem::path& file)
       : self(s), config(std::move(c)), factory(std::move(f)), scene_file(file) {
@@ -129,6 +140,14 @@ struct Loop::Impl {
   void install(World w) {
     world = std::move(w);
     layout = std::make_shared<const RobotLayout>(world.plant->layout());
+    surface_polygons.assign(layout->surface_names.size(), Eigen::Matrix2Xd());
+    for (std::size_t i = 0; i < surface_polygons.size() && i < layout->surface_polygons.size();
+         ++i) {
+      const auto& v = layout->surface_polygons[i];
+      surface_polygons[i].resize(2, static_cast<Eigen::Index>(v.size()));
+      for (std::size_t k = 0; k < v.size(); ++k)
+        surface_polygons[i].col(static_cast<Eigen::Index>(k)) = v[k];
+    }
     dt = world.plant->dt();
     const double rate = std::clamp(config.state_rate_hz, 1e-3, 1.0 / dt);
     publish_every =
@@ -246,8 +265,16 @@ struct Loop::Impl {
       com_err_sq += (com - b.com_plan).squaredNorm();
       ++com_samples;
     }
+    static const Eigen::Matrix2Xd kNoPolygon;
     for (const ContactWrench& w : state.contacts) {
-      const int outside = outside_cone(*world.scene, w);
+      const Eigen::Matrix2Xd* polygon = &kNoPolygon;
+      double mu = 1.0;
+      for (std::size_t i = 0; i < surface_polygons.size(); ++i) {
+        if (layout->surface_names[i] != w.robot_surface) continue;
+        polygon = &surface_polygons[i];
+        if (i < layout->surface_friction.size()) mu = layout->surface_friction[i];
+      }
+      const int outside = outside_contact_cone(*world.scene, w, *polygon, mu);
       if (outside < 0) continue;
       ++contact_steps;
       cone_violations += outside;

@@ -50,9 +50,10 @@ struct RunResult {
   double sim_time_s = 0.0;  ///< since the last reset
   std::uint64_t ticks = 0;  ///< physics steps since start
   double wall_s = 0.0;
-  double realtime_factor = 0.0;           ///< ticks * dt / wall time
-  double com_rms_m = 0.0;                 ///< RMS of measured minus planned CoM (0 without a plan)
-  double friction_violation_ratio = 0.0;  ///< loaded contact-steps outside the friction cone
+  double realtime_factor = 0.0;  ///< ticks * dt / wall time
+  double com_rms_m = 0.0;        ///< RMS of measured minus planned CoM (0 without a plan)
+  /// Share of loaded contact-steps outside the friction cone or the CoP polygon.
+  double friction_violation_ratio = 0.0;
   BrainTimings timings;
   std::string state_hash;  ///< hash of the final state (16 hex digits)
   std::string stop_reason;

@@ -51,16 +51,28 @@ inline std::shared_ptr<scene::Scene> make_scene() {
   return s;
 }
 
+/// The left sole's measured load: force (world) applied at a world offset from the sole frame's
+/// origin, the frame yawed by `yaw` about world z. Both soles' polygons are 0.2 m x 0.1 m.
+struct FakeSoleLoad {
+  Eigen::Vector3d force = Eigen::Vector3d(0.0, 0.0, 300.0);
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
 class FakePlant final : public Plant {
  public:
   /// From sim time `touch_at` on (< 0: never), link l1 is pressed by the floor with
   /// `touch_force` N (an unplanned contact, for the fall check).
-  explicit FakePlant(const scene::Scene& s, double touch_at = -1.0, double touch_force = 0.0)
-      : scene_(s), touch_at_(touch_at), touch_force_(touch_force) {
+  explicit FakePlant(const scene::Scene& s, double touch_at = -1.0, double touch_force = 0.0,
+                     FakeSoleLoad left = {})
+      : scene_(s), touch_at_(touch_at), touch_force_(touch_force), left_(left) {
     layout_.joint_names = {"j0", "j1", "j2"};
     layout_.link_names = {"base", "l0", "l1", "l2"};
     for (const auto& o : s.objects) layout_.object_names.push_back(o.name);
     layout_.surface_names = {"left_sole", "right_sole", "left_palm"};
+    const std::vector<Eigen::Vector2d> sole{{0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
+    layout_.surface_polygons = {sole, sole, {}};
+    layout_.surface_friction = {0.7, 0.7, 0.7};  // the floor's 1.0 combines to 0.7
     reset();
   }
   const RobotLayout& layout() const override { return layout_; }
@@ -93,8 +105,10 @@ class FakePlant final : public Plant {
     for (const auto& o : scene_.objects) out.object_poses.push_back(o.pose);
     out.object_twists.assign(scene_.objects.size(), Eigen::Matrix<double, 6, 1>::Zero());
     out.contacts.resize(2);
-    out.contacts[0] = ContactWrench{"left_sole", "floor", Eigen::Vector3d(0, 0, 300),
-                                    Eigen::Vector3d::Zero(), scene::Pose{}};
+    scene::Pose left_pose;
+    left_pose.orientation = Eigen::AngleAxisd(left_.yaw, Eigen::Vector3d::UnitZ());
+    out.contacts[0] = ContactWrench{"left_sole", "floor", left_.force,
+                                    left_.offset.cross(left_.force), left_pose};
     out.contacts[1] = ContactWrench{"right_sole", "floor", Eigen::Vector3d(0, 0, 300),
                                     Eigen::Vector3d::Zero(), scene::Pose{}};
     out.com = Eigen::Vector3d(0.0, 0.0, 0.75);
@@ -110,17 +124,19 @@ class FakePlant final : public Plant {
   JointTargets target_;
   double t_ = 0.0;
   double touch_at_, touch_force_;
+  FakeSoleLoad left_;
 };
 
 /// A factory of fake worlds; any scene name loads the fake scene, except "missing".
-inline WorldFactory fake_factory(double touch_at = -1.0, double touch_force = 0.0) {
-  return [touch_at, touch_force](const std::filesystem::path& file) {
+inline WorldFactory fake_factory(double touch_at = -1.0, double touch_force = 0.0,
+                                 FakeSoleLoad left = {}) {
+  return [touch_at, touch_force, left](const std::filesystem::path& file) {
     if (file == "missing") throw std::runtime_error("missing: no such scene file");
     World w;
     auto s = make_scene();
     s->name = file.string();
     w.scene = s;
-    w.plant = std::make_unique<FakePlant>(*s, touch_at, touch_force);
+    w.plant = std::make_unique<FakePlant>(*s, touch_at, touch_force, left);
     w.brain = std::make_unique<HoldBrain>(w.scene, w.plant->layout().surface_names);
     return w;
   };

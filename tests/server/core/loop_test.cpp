@@ -66,6 +66,39 @@ TEST(Loop, AnUnplannedLinkTouchIsAFall) {
   EXPECT_EQ(l.fall_reason, "");
 }
 
+// The report's friction_violation_ratio (issue 6: the share of loaded contact samples whose
+// measured wrench leaves its friction cone or CoP polygon): the right sole is always inside
+// (300 N at its origin), so the ratio is 0.5 when the left sole's wrench is outside, else 0.
+double friction_ratio(testing::FakeSoleLoad left) {
+  LoopConfig cfg;
+  cfg.clock = ClockMode::Fast;
+  cfg.duration_s = 0.05;
+  cfg.until_done = true;
+  Loop loop(cfg, testing::fake_factory(-1.0, 0.0, left), "a");
+  return loop.run().friction_violation_ratio;
+}
+
+TEST(Loop, FrictionViolationsCountTheConeAndTheCentreOfPressure) {
+  testing::FakeSoleLoad in;  // CoP 5 cm forward, 3 cm left: inside the 0.2 x 0.1 m sole
+  in.offset = Eigen::Vector3d(0.05, 0.03, 0.0);
+  EXPECT_EQ(friction_ratio(in), 0.0);
+  testing::FakeSoleLoad ahead = in;  // 3 cm past the toe edge (slack 1 cm)
+  ahead.offset.x() = 0.13;
+  EXPECT_EQ(friction_ratio(ahead), 0.5);
+  testing::FakeSoleLoad yawed = in;  // sole turned 90°: world x 0.08 is its -y, past 0.05
+  yawed.offset = Eigen::Vector3d(0.08, 0.0, 0.0);
+  yawed.yaw = M_PI / 2;
+  EXPECT_EQ(friction_ratio(yawed), 0.5);
+  yawed.yaw = 0.0;  // the same offset along the sole's length is inside
+  EXPECT_EQ(friction_ratio(yawed), 0.0);
+  // the cone's mu is min(sole 0.7, floor 1.0): |f_t| = 0.75 f_n is outside, 0.65 f_n inside
+  testing::FakeSoleLoad slip = in;
+  slip.force = Eigen::Vector3d(225.0, 0.0, 300.0);
+  EXPECT_EQ(friction_ratio(slip), 0.5);
+  slip.force = Eigen::Vector3d(0.0, -195.0, 300.0);
+  EXPECT_EQ(friction_ratio(slip), 0.0);
+}
+
 TEST(Loop, SteppedClockAdvancesExactlyTheRequestedSteps) {
   LoopConfig cfg;
   cfg.clock = ClockMode::Stepped;
