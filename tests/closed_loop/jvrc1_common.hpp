@@ -1,7 +1,8 @@
 // Shared by the JVRC-1 closed-loop tests. Closed loop in Bullet on JVRC-1 (../shared/robots/jvrc1,
 // described by tests/control/model/data/jvrc1.yaml): the flat walk, the corniche and the carry,
 // with scene variants fitted to its size (tests/closed_loop/data/jvrc1_*.yaml). Skipped with a
-// message when the shared folder is absent. JVRC1_DEBUG=1 prints the state every 0.1 s.
+// message when the shared folder is absent. JVRC1_DEBUG=1 prints the state every 0.1 s, JVRC1_COP=1
+// the CoP breakdown per surface (cop_breakdown), JVRC1_ROBOT=file.yaml loads a description variant.
 //
 // What JVRC-1 needed (each measured with JVRC1_DEBUG): the exact convex hull of its foot meshes
 // in the simulator (the reduced hull touched the floor on one heel corner, CoP pinned there:
@@ -12,9 +13,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "control/scene/parse.hpp"
 #include "control/wholebody/config_file.hpp"
@@ -33,9 +37,15 @@ inline const char* kJvrcDir = CORNICHE_SHARED_DIR "/robots/jvrc1";
   if (!std::filesystem::exists(kJvrcDir)) \
   GTEST_SKIP() << "JVRC-1 not found at " << kJvrcDir << " (../shared absent)"
 
+/// tests/control/model/data/jvrc1.yaml, or the variant JVRC1_ROBOT names.
+inline const char* jvrc1_path() {
+  const char* f = std::getenv("JVRC1_ROBOT");
+  return f != nullptr ? f : CORNICHE_SOURCE_DIR "/tests/control/model/data/jvrc1.yaml";
+}
+
+/// The robot description of jvrc1_path(), loaded once.
 inline const cm::RobotDescription& jvrc1() {
-  static const cm::RobotDescription r =
-      cm::loadRobotDescription(CORNICHE_SOURCE_DIR "/tests/control/model/data/jvrc1.yaml");
+  static const cm::RobotDescription r = cm::loadRobotDescription(jvrc1_path());
   return r;
 }
 
@@ -43,8 +53,7 @@ inline const cm::RobotDescription& jvrc1() {
 /// the file JVRC1_CONTROLLER names (what the server's --controller does).
 inline cw::ControllerConfig jvrc1_config() {
   cw::ControllerConfig c =
-      cw::load_controller_section(CORNICHE_SOURCE_DIR "/tests/control/model/data/jvrc1.yaml",
-                                  "controller", cw::ControllerConfig{})
+      cw::load_controller_section(jvrc1_path(), "controller", cw::ControllerConfig{})
           .value_or(cw::ControllerConfig{});
   if (const char* f = std::getenv("JVRC1_CONTROLLER")) c = cw::load_controller_config(f, c);
   return c;
@@ -56,6 +65,21 @@ inline cs::Scene jvrc1_scene(const char* name) {
   return cs::load_scene(std::string(CORNICHE_SOURCE_DIR "/tests/closed_loop/data/") + name);
 }
 
+/// The closed loop's parts for the diagnoses below: the simulator, the controller reset on its
+/// first measurement, and the measured state.
+struct Rig {
+  Rig(const cm::RobotDescription& robot, const cs::Scene& scene, const cw::ControllerConfig& config)
+      : world(robot, scene),
+        c(robot.model, robot, scene, config),
+        m(cw::MeasuredState::zeros(robot.model, robot, scene)) {
+    cl::measure(world, robot, m);
+    c.reset(m);
+  }
+  corniche::sim::World world;
+  cw::Controller c;
+  cw::MeasuredState m;
+};
+
 /// JVRC1_DEBUG: the loop of cl::run printing every 0.1 s the joints near their torque limit,
 /// the surfaces' wrenches (what made the diagnosis of the flat walk), both wrists' positions and
 /// every link the terrain presses on (World::link_touches; what showed the corniche's right hand
@@ -63,11 +87,8 @@ inline cs::Scene jvrc1_scene(const char* name) {
 inline void trace(const cs::Scene& scene, double max_time,
                   const cw::ControllerConfig& config = {}) {
   const auto& robot = jvrc1();
-  corniche::sim::World world(robot, scene);
-  cw::Controller c(robot.model, robot, scene, config);
-  auto m = cw::MeasuredState::zeros(robot.model, robot, scene);
-  cl::measure(world, robot, m);
-  c.reset(m);
+  Rig rig(robot, scene, config);
+  auto& [world, c, m] = rig;
   // The planned swings (eq. 16): waypoint and target of every make transition.
   if (const auto* seq = c.snapshot().sequence)
     for (std::size_t k = 0; k < seq->transitions.size(); ++k)
@@ -126,10 +147,89 @@ inline void trace(const cs::Scene& scene, double max_time,
   }
 }
 
+/// Outward distance of `p` from the convex CCW polygon `v` (2 x n), m: > 0 outside (the largest
+/// edge excess), <= 0 inside.
+inline double outside_distance(const Eigen::Vector2d& p, const Eigen::Matrix2Xd& v) {
+  double d = -1e9;
+  for (int k = 0; k < v.cols(); ++k) {
+    const Eigen::Vector2d e = (v.col((k + 1) % v.cols()) - v.col(k)).normalized();
+    const Eigen::Vector2d r = p - v.col(k);
+    d = std::max(d, e.y() * r.x() - e.x() * r.y());  // right of the CCW edge: outside
+  }
+  return d;
+}
+
+/// JVRC1_COP: the run of cl::run with, per robot surface, the loaded samples (>= 20 N), those
+/// outside the friction pyramid and those whose measured CoP lies outside the described polygon
+/// (by > 0, > 1 cm: the acceptance slack), with the distribution of that distance. run_scene
+/// then returns no figures (the test fails): a diagnosis, not a run.
+inline void cop_breakdown(const cs::Scene& scene, double max_time,
+                          const cw::ControllerConfig& config) {
+  const auto& robot = jvrc1();
+  Rig rig(robot, scene, config);
+  auto& [world, c, m] = rig;
+  const std::size_t ns = robot.contacts.size();
+  std::vector<long> samples(ns, 0), cone(ns, 0), out0(ns, 0), out1cm(ns, 0);
+  std::vector<std::vector<double>> dist(ns);
+  while (world.time() < max_time) {
+    cl::measure(world, robot, m);
+    cl::control_step(world, c, m);
+    const auto& cts = world.contacts();
+    for (std::size_t i = 0; i < ns && i < cts.size(); ++i) {
+      const auto& w = cts[i].wrench;
+      if (!cts[i].in_contact || w(2) < 20.0) continue;
+      const auto& surf = robot.contacts[i];
+      Eigen::Matrix2Xd v(2, surf.vertices.size());
+      for (std::size_t k = 0; k < surf.vertices.size(); ++k) v.col(k) = surf.vertices[k].head<2>();
+      ++samples[i];
+      if (std::hypot(w(0), w(1)) > surf.friction * w(2) * 1.001) {
+        ++cone[i];
+        if (cone[i] <= 10 || cone[i] % 500 == 0) {
+          // The surface frame's normal against the world's z (the plank's and floors' normal).
+          const auto& fr = robot.model.frames[static_cast<std::size_t>(surf.frame_id)];
+          const Eigen::Matrix3d R =
+              world.body_poses()[static_cast<std::size_t>(fr.body)].linear() * fr.X_body_frame.R;
+          std::printf("cone t %.3f %s fz %.0f ft %.0f %.0f ratio %.2f tilt %.1f deg pts %d\n",
+                      world.time(), surf.name.c_str(), w(2), w(0), w(1),
+                      std::hypot(w(0), w(1)) / w(2), std::acos(std::min(1.0, R(2, 2))) * 57.2958,
+                      cts[i].points);
+        }
+      }
+      const double d = outside_distance(Eigen::Vector2d(-w(4) / w(2), w(3) / w(2)), v);
+      dist[i].push_back(d);
+      if (d > 0.0) ++out0[i];
+      if (d > 0.0101) {
+        ++out1cm[i];
+        if (out1cm[i] <= 20 || out1cm[i] % 200 == 0)
+          std::printf("cop t %.3f %s cop %.4f %.4f out %.4f fz %.0f\n", world.time(),
+                      surf.name.c_str(), -w(4) / w(2), w(3) / w(2), d, w(2));
+      }
+    }
+    if (c.snapshot().status == cw::Status::Completed || c.snapshot().status == cw::Status::Failed)
+      break;
+  }
+  std::printf("cop breakdown until t %.2f (%s)\n", world.time(),
+              cw::to_string(c.snapshot().status));
+  for (std::size_t i = 0; i < ns; ++i) {
+    auto& d = dist[i];
+    std::sort(d.begin(), d.end());
+    auto q = [&](double f) { return d.empty() ? 0.0 : d[std::size_t(f * double(d.size() - 1))]; };
+    std::printf(
+        "  %s samples %ld cone %ld cop_out>0 %ld cop_out>1cm %ld  dist p50 %.4f p90 %.4f "
+        "p99 %.4f max %.4f\n",
+        robot.contacts[i].name.c_str(), samples[i], cone[i], out0[i], out1cm[i], q(0.5), q(0.9),
+        q(0.99), q(1.0));
+  }
+}
+
 /// Runs a scene to its end, printing the figures.
 inline cl::RunResult run_scene(const cs::Scene& s, double max_time,
                                const cw::ControllerConfig& config = jvrc1_config()) {
   if (std::getenv("JVRC1_DEBUG") != nullptr) trace(s, max_time, config);
+  if (std::getenv("JVRC1_COP") != nullptr) {  // a diagnosis only: no acceptance figures
+    cop_breakdown(s, max_time, config);
+    return cl::RunResult{};
+  }
   const auto r = cl::run(jvrc1(), s, config, max_time);
   std::printf("%s: completed %d t %.2f s com rms %.4f max %.4f friction %ld/%ld min base %.3f %s\n",
               s.name.c_str(), r.completed, r.sim_time, r.com_rms, r.com_max, r.friction_violations,

@@ -12,7 +12,7 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
 }
 
 // The corniche (jvrc1_corniche.yaml: plank top at 1.0 m, from x 0.92, the first two palms at
-// 1.0 / 0.98). Disabled: it completes but fails the friction criterion. What got it there (each
+// 1.0 / 0.98, the palms yawed -45 deg: fingers forward and outboard). What got it there (each
 // measured with JVRC1_DEBUG):
 // (1) The first palm swing twisted the chest: a link never in contact had its eq. (16) swing
 //     planned from its place in posture 0; swings now restart from the actual position (4345dbf).
@@ -24,28 +24,24 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
 // (3) The CoM sank 0.88 -> 0.70 m over the shuffle: the preview's preferred-axis goal is the
 //     reference at the window's end (1dabd31).
 // (4) Ridge shuffle, falls at 17.9 s (this gtest) / 39.3 s (server) at momentum_xy 1: in the
-//     left single supports (left foot + palm, e.g. stance 26) L_HIP_R sits at its 100 N·m limit
-//     from 15.8 s, the left sole's CoP on its inner (-y) edge, the palm carrying 175-220 N at
-//     y 0.30-0.38 (statically that load needs the sole's CoP at y -0.13 without tangential
-//     forces: the QP balances it with ~57 N of palm friction); the CoM drifts to y -0.05..-0.1,
-//     each replan from the measured CoM takes the drift into the plan, the QP turns infeasible.
-//     Tried, not enough: soles at y +-0.03 on the ridge (21.97 s), torque_regularisation 1e-5
-//     (23.6 s), momentum_from_plan false (server 19.0 s), soles 1 cm inset (server 37.7 s).
+//     left single supports (left foot + palm) L_HIP_R sits at its 100 N·m limit, the left sole's
+//     CoP on its inner (-y) edge, the CoM drifts to y -0.05..-0.1 and the QP turns infeasible.
 //     jvrc1.yaml's momentum_xy 0.3 (the posture engineer's finding for JVRC-1's flat walk: at 1
 //     the L = 0 task takes L̇x out of the vertical force in single support) completes it.
-// Measured 13 Dec 19:00 (clean worktree of 48192a4 + 6e29622's files), defaults + jvrc1.yaml's
-// controller section: this gtest completes (74.81 s, CoM RMS 1.3 mm, max 12 mm, no fall, no
-// unplanned touch) with friction violations 3964/163205 = 2.4 % > 1 %; the server run (enabled,
-// server_core_until_done_jvrc1_corniche) 74.8 s, 1.24 mm, 0.004 %; with
-// assets/controller/eq18_1khz.yaml the server stops at 74.4 s of 74.8 (QP infeasible; 67.2 s in
-// an earlier build: the end is fragile at 1 kHz). The gtest's
-// violations are the soles' CoP: sampled every 0.1 s, 15-20 % of the soles' samples lie 1-3 mm
-// outside the described polygon (y +-0.038 / 0.040, 3 mm inset from the hull's +-0.042),
-// mostly single supports, where the QP keeps the CoP on the sole's inner edge and the foot
-// rolls onto its physical edge. The server's figure only checks the Coulomb cone with the
-// terrain's μ (server/core/loop.cpp outside_cone), not the CoP, hence 0.004 %. Next: keep the
-// QP's CoP off the edge (a CoP margin between the QP's polygon and the described one).
-TEST(ClosedLoopJvrc1, DISABLED_Corniche) {
+// (5) The friction figure and the end (13 Dec, session 7). With the former palm frame (the
+//     wrist's side, a 6 x 8 cm polygon 1 cm short of the thumb that actually touches) the run
+//     fell at 74.27 s of 74.8 (QP infeasible after the hand left the plank) and 2.3 % of the
+//     samples failed the friction figure: JVRC1_COP=1 showed they were all the palm's, sliding
+//     at the friction limit (|f_t| 0.61 f_z, mu 0.6, 0.8 deg of roll) in 11 % of its samples;
+//     the soles' CoP stays within 5 mm of their polygons (p99 3-4 mm). The palm is now the
+//     thumb's 2 x 8 cm face (jvrc1.yaml); with the palms unyawed its long side lay across the
+//     plank, the hand sat on one thumb corner and JVRC-1 fell at 17.9 s as in (4); yawed -30,
+//     -45 and -60 it completes at the defaults and with eq18_1khz.yaml (generate_jvrc1.py's
+//     PALM_YAW has the figures).
+// Measured 13 Dec 21:00 (server on 199cabf with these files, loaded machine): defaults 74.81 s,
+// CoM RMS 1.32 mm, friction 0.043 %; eq18_1khz.yaml 74.81 s, 1.30 mm, 0.031 %; this gtest
+// 74.81 s, 1.3 mm (max 12 mm), friction 194/160107 = 0.12 %, no fall, no unplanned touch.
+TEST(ClosedLoopJvrc1, Corniche) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));
 }

@@ -40,8 +40,21 @@ FIRST_PALMS_AHEAD = 0.05
 # 0.15 m ridge with JVRC-1's ±0.04 m soles).
 RIDGE_FEET_Y = 0.0
 # Yaw of the palm placements about the plank's normal, degrees (0: generate.py's palm frame
-# aligned with the world, which for JVRC-1's LeftPalm frame points the fingers outboard, +y).
-PALM_YAW = 0.0
+# aligned with the world, which for JVRC-1's LeftPalm frame points the fingers outboard, +y;
+# -45: forward and outboard). The palm is the locked thumb's face (jvrc1.yaml), 2 x 9 cm, its
+# long side along the fingers. Measured 13 Dec 20:50-21:00 (server, defaults / eq18_1khz.yaml):
+# at 0 (the long side across the plank) the hand sat on one thumb corner (CoP pinned at the
+# polygon's x edge, one contact point) and the robot fell at 17.9 s in the first left single
+# supports on the ridge (L_HIP_R at its 100 N·m, CoM drifting to y -0.12); -30, -45, -60 all
+# complete at both settings (74.81 s, CoM RMS 1.2-1.4 mm, friction 0.01-0.15 %); -90 completes
+# at the defaults but at 1 kHz eq. (18) the forearm, then along the plank, lowers the elbow onto
+# it (23.4 s). -45 is the middle of that range.
+PALM_YAW = -45.0
+# y of the palm placements (generate.py: 0.38; the plank follows, its inner edge PLANK_INSET
+# inboard of the palm centre): with the thumb frame 0.12 m from the wrist along the fingers, at
+# yaw -45 this keeps the wrist at y ~0.315, within 1.5 cm of where the former palm frame (0.08 m
+# from the wrist, yaw 0) put it.
+PALM_Y = 0.40
 
 
 def base_xy():
@@ -54,10 +67,10 @@ def yaw_quaternion(deg):
 
 def corniche(palm_yaw=PALM_YAW, plank_top=PLANK_TOP, walk_duration=WALK_DURATION,
              plank_start=PLANK_START, first_palms_ahead=FIRST_PALMS_AHEAD,
-             ridge_feet_y=RIDGE_FEET_Y, name="jvrc1_corniche", **kw):
-    """The corniche for JVRC-1; kw goes to generate.corniche (palm_y, shuffle_step, ...)."""
+             ridge_feet_y=RIDGE_FEET_Y, palm_y=PALM_Y, name="jvrc1_corniche", **kw):
+    """The corniche for JVRC-1; kw goes to generate.corniche (shuffle_step, ...)."""
     t = generate.corniche(robot=ROBOT.split(": ")[1], walk_duration=walk_duration,
-                          plank_top=plank_top, name=name, base=base_xy(),
+                          plank_top=plank_top, palm_y=palm_y, name=name, base=base_xy(),
                           generated_by="tests/closed_loop/data/generate_jvrc1.py for JVRC-1.",
                           **kw)
     if plank_start != 0.80:
@@ -111,6 +124,7 @@ if __name__ == "__main__":
     ap.add_argument("--plank-start", type=float, default=PLANK_START)
     ap.add_argument("--first-palms-ahead", type=float, default=FIRST_PALMS_AHEAD)
     ap.add_argument("--ridge-feet-y", type=float, default=RIDGE_FEET_Y)
+    ap.add_argument("--palm-y", type=float, default=PALM_Y)
     ap.add_argument("--set", action="append", default=[],
                     help="generate.corniche keyword, e.g. --set shuffle_step=0.1")
     a = ap.parse_args()
@@ -121,4 +135,4 @@ if __name__ == "__main__":
     with open(a.out, "w") as f:
         f.write(corniche(palm_yaw=a.palm_yaw, plank_top=a.plank_top, plank_start=a.plank_start,
                          first_palms_ahead=a.first_palms_ahead, ridge_feet_y=a.ridge_feet_y,
-                         **kw))
+                         palm_y=a.palm_y, **kw))

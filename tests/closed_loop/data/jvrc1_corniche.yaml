@@ -6,7 +6,7 @@ terrain:
   - {type: box, name: start_floor, position: [0.1, 0, -0.1], size: [2.2, 2.0, 0.2], friction: 0.8}
   - {type: box, name: ridge, position: [1.9500000000000002, 0, -0.5], size: [1.5000000000000002, 0.15, 1.0], friction: 0.8}
   - {type: box, name: end_floor, position: [3.6, 0, -0.1], size: [1.8, 2.0, 0.2], friction: 0.8}
-  - {type: box, name: plank, position: [2.01, 0.43000000000000005, 0.98], size: [2.18, 0.16, 0.04], friction: 0.8}
+  - {type: box, name: plank, position: [2.01, 0.45000000000000007, 0.98], size: [2.18, 0.16, 0.04], friction: 0.8}
 robot:
   description: ../../control/model/data/jvrc1.yaml
   base: {position: [-0.0536, -0.0013]}
@@ -16,375 +16,375 @@ stances:
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.72, 0.09, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     label: left hand on the plank
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, -0.09, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.72, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [0.98, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [0.98, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.06, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.06, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.06, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.06, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.85, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.06, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.06, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.06, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.06, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.06, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.06, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.19, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.19, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.19, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.19, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [0.98, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.19, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.19, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.19, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.19, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.19, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.19, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.32, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.32, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.32, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.32, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: start_floor, position: [1.11, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.32, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.32, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.32, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.32, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.32, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.32, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.45, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.45, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.45, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.45, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.24, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.45, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.45, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.45, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.45, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.45, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.45, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.58, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.58, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.58, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.58, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.37, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.58, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.58, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.58, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.58, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.58, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.58, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.71, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.71, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.71, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.71, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.5, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.71, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.71, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.71, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.71, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.71, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.71, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.84, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.84, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.84, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.84, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.63, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.84, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.84, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.84, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.84, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.84, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.84, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.97, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.97, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.97, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.97, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.76, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.97, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.97, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.97, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [1.97, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.97, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [1.97, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [1.89, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.1, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.1, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.1, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.23, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.23, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.23, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.23, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.02, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.23, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.23, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.23, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.23, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.23, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.23, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.36, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.36, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.36, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.36, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.15, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.36, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.36, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.36, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.36, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.36, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.36, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.49, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.49, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.49, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.49, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.28, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.49, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.49, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.49, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.49, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.49, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.49, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.62, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.62, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.62, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.62, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.41, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.62, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.62, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.62, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.62, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.62, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.62, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.75, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.75, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.75, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.75, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.54, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.75, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.75, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.75, 0.38, 1], quaternion: [1, 0, 0, 0]}
-  - contacts:
-      - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: right_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.75, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.75, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.75, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.88, 0.38, 1], quaternion: [1, 0, 0, 0]}
+  - contacts:
+      - {robot: left_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: right_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.88, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
     duration: 2.5
   - contacts:
       - {robot: right_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.88, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.88, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.93, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: ridge, position: [2.67, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.88, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.88, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.93, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.88, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.88, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.93, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}
-      - {robot: left_hand, surface: plank, position: [2.88, 0.38, 1], quaternion: [1, 0, 0, 0]}
+      - {robot: left_hand, surface: plank, position: [2.88, 0.4, 1], quaternion: [0.9238795, 0, 0, -0.3826834]}
   - contacts:
       - {robot: left_foot, surface: end_floor, position: [2.93, 0, 0], quaternion: [1, 0, 0, 0]}
       - {robot: right_foot, surface: end_floor, position: [2.8, 0, 0], quaternion: [1, 0, 0, 0]}

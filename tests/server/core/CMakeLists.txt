@@ -91,12 +91,12 @@ endif()
 # variants of tests/closed_loop/data name tests/control/model/data/jvrc1.yaml as their robot.
 if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvrc1/urdf/jvrc1.urdf")
   corniche_add_until_done(jvrc1_flat SCENE tests/closed_loop/data/jvrc1_flat.yaml DOMAIN 66)
-  # Disabled with ClosedLoopJvrc1.DISABLED_Corniche (jvrc1_test.cpp says why). At 23d14d1 it
-  # falls at 74.27 s of 74.8 (the CoM planned 0.14 m beside the last single support, after the
-  # hand leaves the plank), and 2.3 % of its sole samples leave the friction cone or CoP polygon
-  # (this run counts the CoP since 13 Dec evening; 0.004 % with the cone alone).
+  # The corniche on JVRC-1 (ClosedLoopJvrc1.Corniche, jvrc1_test.cpp has its history), at the
+  # defaults + jvrc1.yaml's controller section, and with the 1 kHz eq. (18) file
   corniche_add_until_done(jvrc1_corniche SCENE tests/closed_loop/data/jvrc1_corniche.yaml
-    DOMAIN 67 TIMEOUT 600 DISABLED)
+    DOMAIN 67 TIMEOUT 600)
+  corniche_add_until_done(jvrc1_corniche_eq18 SCENE tests/closed_loop/data/jvrc1_corniche.yaml
+    DOMAIN 69 TIMEOUT 600 ARGS -DCONTROLLER=assets/controller/eq18_1khz.yaml)
   # Disabled with ClosedLoopJvrc1Carry.DISABLED_Carry (tests/closed_loop/jvrc1_carry_test.cpp
   # says why): JVRC-1 falls at 10.5 s, its CoM sinking in the carried side steps.
   corniche_add_until_done(jvrc1_carry SCENE tests/closed_loop/data/jvrc1_carry.yaml

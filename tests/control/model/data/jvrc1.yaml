@@ -7,12 +7,16 @@ urdf: ../../../../../shared/robots/jvrc1/urdf/jvrc1.urdf
 package_dirs: [../../../../../shared/robots/jvrc1]
 
 # Contact frames (z = contact normal, environment -> robot). Soles from mc_rtc's rsdf
-# surfaces LeftFootCenter / RightFootCenter; palms approximate (inner face of the hand).
+# surfaces LeftFootCenter / RightFootCenter. Palms on the locked thumb's face, where the hand
+# touches (jvrc-carry's measurement, checked on the meshes with the URDF's visual yaw 1.5708):
+# in l_wrist the wrist hull's palm side is at y -0.0315, and L_UTHUMB_S + L_LTHUMB_S (joint at
+# (0, -0.033, -0.084), locked at 0) reach y -0.0419 over x +-0.01, z -0.0795..-0.1605 (flat),
+# 1.04 cm proud of it; mirrored for the right hand. The frame's y runs along the fingers.
 frames:
   - {name: LeftSole, parent: L_ANKLE_P_S, xyz: [0.030310, -0.001217, -0.107736]}
   - {name: RightSole, parent: R_ANKLE_P_S, xyz: [0.030310, -0.001217, -0.107736]}
-  - {name: LeftPalm, parent: l_wrist, xyz: [0.0, -0.03, -0.08], rpy: [-1.5707963, 0.0, 0.0]}
-  - {name: RightPalm, parent: r_wrist, xyz: [0.0, 0.03, -0.08], rpy: [1.5707963, 0.0, 0.0]}
+  - {name: LeftPalm, parent: l_wrist, xyz: [0.0, -0.042, -0.12], rpy: [-1.5707963, 0.0, 0.0]}
+  - {name: RightPalm, parent: r_wrist, xyz: [0.0, 0.042, -0.12], rpy: [1.5707963, 0.0, 0.0]}
   - {name: LeftGripper, parent: l_wrist, xyz: [0.0, -0.0085, -0.095], rpy: [3.14, 0.0, 0.0]}
   - {name: RightGripper, parent: r_wrist, xyz: [0.0, 0.0085, -0.095], rpy: [3.14, 0.0, 0.0]}
 
@@ -36,13 +40,18 @@ contacts:
     frame: RightSole
     vertices: [[0.072, -0.038], [0.104, 0.040], [-0.089, 0.040], [-0.089, -0.038]]
     friction: 0.7
+  # The hands: the thumb's 2 x 8.1 cm flat face, 2 mm inset across. With the former palm (the
+  # wrist's side, 6 x 8 cm, 1 cm short of the thumb) the QP used moments the thumb cannot take:
+  # on the JVRC-1 corniche the palm rolled 0.8 deg and slid at the friction limit (tangential
+  # 0.61 f_z against mu 0.6) in 11 % of its samples, the run's whole 2.3 % friction figure; with
+  # these 0.04 %. On the carry (jvrc-carry) the box touches only the thumb: 9.2 -> 21.2 s.
   - name: left_hand
     frame: LeftPalm
-    vertices: [[0.03, 0.04], [-0.03, 0.04], [-0.03, -0.04], [0.03, -0.04]]
+    vertices: [[0.008, 0.04], [-0.008, 0.04], [-0.008, -0.04], [0.008, -0.04]]
     friction: 0.6
   - name: right_hand
     frame: RightPalm
-    vertices: [[0.03, 0.04], [-0.03, 0.04], [-0.03, -0.04], [0.03, -0.04]]
+    vertices: [[0.008, 0.04], [-0.008, 0.04], [-0.008, -0.04], [0.008, -0.04]]
     friction: 0.6
 
 end_effectors:
