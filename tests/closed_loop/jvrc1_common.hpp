@@ -18,6 +18,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "control/scene/parse.hpp"
@@ -171,6 +173,7 @@ inline void cop_breakdown(const cs::Scene& scene, double max_time,
   const std::size_t ns = robot.contacts.size();
   std::vector<long> samples(ns, 0), cone(ns, 0), out0(ns, 0), out1cm(ns, 0);
   std::vector<std::vector<double>> dist(ns);
+  std::map<std::string, long> out_by_phase;  // the soles' CoP-outside samples per phase
   while (world.time() < max_time) {
     cl::measure(world, robot, m);
     cl::control_step(world, c, m);
@@ -197,7 +200,11 @@ inline void cop_breakdown(const cs::Scene& scene, double max_time,
       }
       const double d = outside_distance(Eigen::Vector2d(-w(4) / w(2), w(3) / w(2)), v);
       dist[i].push_back(d);
-      if (d > 0.0) ++out0[i];
+      if (d > 0.0) {
+        ++out0[i];
+        if (surf.name.find("foot") != std::string::npos)
+          ++out_by_phase[cw::to_string(c.snapshot().phase)];
+      }
       if (d > 0.0101) {
         ++out1cm[i];
         if (out1cm[i] <= 20 || out1cm[i] % 200 == 0)
@@ -210,6 +217,8 @@ inline void cop_breakdown(const cs::Scene& scene, double max_time,
   }
   std::printf("cop breakdown until t %.2f (%s)\n", world.time(),
               cw::to_string(c.snapshot().status));
+  for (const auto& [phase, n] : out_by_phase)
+    std::printf("  cop outside in %s: %ld\n", phase.c_str(), n);
   for (std::size_t i = 0; i < ns; ++i) {
     auto& d = dist[i];
     std::sort(d.begin(), d.end());

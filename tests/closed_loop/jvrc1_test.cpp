@@ -38,9 +38,19 @@ TEST(ClosedLoopJvrc1, FlatWalk) {
 //     plank, the hand sat on one thumb corner and JVRC-1 fell at 17.9 s as in (4); yawed -30,
 //     -45 and -60 it completes at the defaults and with eq18_1khz.yaml (generate_jvrc1.py's
 //     PALM_YAW has the figures).
-// Measured 13 Dec 21:00 (server on 199cabf with these files, loaded machine): defaults 74.81 s,
-// CoM RMS 1.32 mm, friction 0.043 %; eq18_1khz.yaml 74.81 s, 1.30 mm, 0.031 %; this gtest
-// 74.81 s, 1.3 mm (max 12 mm), friction 194/160107 = 0.12 %, no fall, no unplanned touch.
+// (6) The soles' CoP (JVRC1_COP=1, this gtest): 7 % / 10 % of the left / right sole samples lie
+//     outside their polygons, all in single supports (move_release, move_swing), by at most
+//     4.7 mm (p99 3.3 mm: the foot rolling onto the mesh hull's edge, 3 mm outside the polygon),
+//     inside the acceptance's 1 cm. A CoP margin in the QP does not keep it in: with the sole
+//     polygons the QP uses shrunk 3 mm (hand-computed, a jvrc1.yaml variant) the run completes the
+//     same (server 0.033 %) and the measured CoP still reaches the same place (p99 3.2-3.3 mm, max
+//     4.2-4.3 mm outside the described polygons; as many samples outside the shrunk ones): the
+//     single supports' balance needs the CoP at whichever edge the QP has and the foot rolls
+//     there. So no CoP margin setting was added.
+// Measured 13 Dec 21:00-21:40 (clean build of 199cabf with these files, loaded machine): server
+// at the defaults 74.81 s, CoM RMS 1.32 mm, friction 0.043 %; eq18_1khz.yaml 74.81 s, 1.30 mm,
+// 0.031 %; this gtest 74.81 s, 1.3 mm (max 12 mm), friction 194/160107 = 0.12 % (eq18_1khz.yaml
+// through JVRC1_CONTROLLER: 1.3 mm, 201/159889), no fall, no unplanned touch.
 TEST(ClosedLoopJvrc1, Corniche) {
   SKIP_WITHOUT_JVRC();
   expect_accepted(run_scene(jvrc1_scene("jvrc1_corniche.yaml"), 200.0));

@@ -133,6 +133,12 @@ rotor_inertia:
 # 1 it fell at 17-39 s, the left sole on its inner edge and L_HIP_R at its 100 N·m limit in the
 # single supports on the ridge). posture 0.2, posture_on_contact_limbs and momentum_from_plan
 # keep the values these JVRC-1 runs were measured with (the defaults before 13 Dec 18:45).
+# Each of the four is still needed on the corniche (13 Dec 21:10, server, thumb palms, palms
+# yawed -45; each variant keeps momentum_xy 0.3 and the paper's defaults otherwise): no other
+# pin falls at 6.5 s; posture 0.2 only at 6.1 s; posture_on_contact_limbs only at 4.3 s; both
+# gains (posture 2) at 11.3 s; no pin at all (momentum_xy 1 too) with replan's bounded replan
+# start (its candidate of this session) at 30.0 s. JVRC-1 flat with momentum_xy 0.3 alone
+# completes (1.0 mm).
 controller:
   weights:
     momentum_xy: 0.3
