@@ -142,9 +142,43 @@ struct MachineSettings {
   int max_qp_failures = 50;        ///< consecutive QP failures before Status::Failed
 };
 
+/// Where each preview replan starts (Controller's replan; the preview's x̂0 of eq. (15)): the
+/// previous plan's state at the replan time, moved toward the measured state just enough to lie
+/// within these offsets of it, per component in the preview's frame W (preview::StartBounds).
+/// 0 = the measured state, a large value = the previous plan (open loop). See controller.cpp.
+/// Measured (13 Dec 20:50-21:20, corniche-server --until-done on HEAD 199cabf's files; CoM RMS
+/// against the plan; "JVRC-1 paper": its description's pins set back to the paper's weights):
+/// - Measured start (the default): Mistral flat 0.73 mm, flat_long 1.02, corniche 0.79, carry
+///   1.77; JVRC-1 flat 2.2 mm; JVRC-1 corniche falls at 74.27 s, carry at 6.35 s. Per replan
+///   the measured-minus-plan offset is 0.3-1.8 mm RMS horizontally, 1-3 mm in height on Mistral
+///   (the offsets sum to -40 mm of height over the flat walk); JVRC-1 paper sags 1-13 mm per
+///   replan, its plan height goes 0.864 -> 0.55 m and it falls at 2.37 s.
+/// - From the plan (all bounds large): JVRC-1 paper completes (14.8 mm), but Mistral's flat walk
+///   builds a lateral oscillation against the plan (y ±50 mm, 29.7 mm RMS).
+/// - Height only from the plan (com_axis 0.05, velocity_axis 0.25): JVRC-1 paper still falls
+///   (2.75 s, sideways). Horizontal only (com_horizontal 0.002, velocity_horizontal 0.02):
+///   JVRC-1 paper completes at 2.1 mm (the ratchet is horizontal: the height sag per replan drops
+///   to ~1 mm), Mistral flat 2.4 mm, corniche 1.35 mm, but the Mistral carry falls at 25.5 s on
+///   the stair climb and the JVRC-1 corniche at 34.0 s (a slip at 32 s is not re-anchored).
+/// - Both (assets/controller/replan_bounded.yaml: 0.002 m, 0.05 m, 0.02 m/s, 0.25 m/s,
+///   angular_momentum 2): JVRC-1 paper completes (7.4 mm), JVRC-1 flat 7.0 mm; Mistral completes
+///   everything, flat 4.8 mm, flat_long 5.8, corniche 5.6 (friction 0.085 %), carry 18.6 (the
+///   plan climbs the stairs faster than the robot: its CoM 3-5 cm under the plan). JVRC-1
+///   corniche falls at 35.3 s, carry at 6.8 s. A height bound of 0.02 m makes the Mistral carry
+///   fall at 25.4 s; 0.005 m / 0.05 m/s horizontally makes flat_long fall at 9.7 s.
+/// The default stays the measured start: no bound set completes every scene, and Mistral's CoM
+/// RMS, which then no longer includes the re-anchoring every 0.1 s, is 2-10x today's.
+struct ReplanSettings {
+  double com_horizontal = 0.0;       ///< m, CoM along w1, w2
+  double com_axis = 0.0;             ///< m, CoM along the preferred axis w3
+  double velocity_horizontal = 0.0;  ///< m/s, CoM velocity along w1, w2
+  double velocity_axis = 0.0;        ///< m/s, CoM velocity along w3
+  double angular_momentum = 0.0;     ///< kg m²/s, centroidal angular momentum (3-vector norm)
+};
+
 /// How the controller runs in the loop.
 struct ControllerConfig {
-  double physics_dt = 1e-3;        ///< s, the simulator's step
+  double physics_dt = 1e-3;  ///< s, the simulator's step
   /// Whole-body QP every N physics steps (1 = 1 kHz); in between the joint command is integrated
   /// at the physics rate from the last q̈. Default 5: 200 Hz, the paper's HRP-2 rate ("lower-level
   /// control in less than 5 ms"), which the issue's 10x real time needs. Carry used to fail at
@@ -165,6 +199,7 @@ struct ControllerConfig {
   TaskGains gains;
   DamperSettings dampers;
   MachineSettings machine;
+  ReplanSettings replan;
 };
 
 }  // namespace corniche::wholebody

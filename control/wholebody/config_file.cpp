@@ -61,6 +61,9 @@ const ConfigGroup kGroups[] = {
      "(xdd* = xdd_ref + kd de + kp e)."},
     {"dampers", "Limits and velocity dampers (joint limits, collision avoidance)."},
     {"machine", "Timing and thresholds of the stance / pickup state machine."},
+    {"replan",
+     "Where each preview replan starts: the previous plan's state at that time, within these "
+     "offsets of the measured state (0 = measured, large = the previous plan)."},
 };
 
 const ConfigField kFields[] = {
@@ -147,6 +150,17 @@ const ConfigField kFields[] = {
     CORNICHE_FIELD(machine, lift_height, kNonNegative, "m to lift the object above its support"),
     CORNICHE_FIELD(machine, max_qp_failures, integers(1, 1000000),
                    "consecutive QP failures before the controller reports failure"),
+
+    CORNICHE_FIELD(replan, com_horizontal, kNonNegative,
+                   "m: largest horizontal (w1, w2) offset of the start CoM from the measured one"),
+    CORNICHE_FIELD(replan, com_axis, kNonNegative,
+                   "m: largest offset along the preferred axis w3 of the start CoM"),
+    CORNICHE_FIELD(replan, velocity_horizontal, kNonNegative,
+                   "m/s: largest horizontal offset of the start CoM velocity"),
+    CORNICHE_FIELD(replan, velocity_axis, kNonNegative,
+                   "m/s: largest offset along w3 of the start CoM velocity"),
+    CORNICHE_FIELD(replan, angular_momentum, kNonNegative,
+                   "kg m^2/s: largest offset of the start angular momentum"),
 };
 
 #undef CORNICHE_TOP

@@ -13,6 +13,7 @@
 #include "control/model/kinematics.hpp"
 #include "control/model/robot_description.hpp"
 #include "control/preview/controller.hpp"
+#include "control/preview/replan_start.hpp"
 #include "control/preview/schedule.hpp"
 #include "control/scene/scene.hpp"
 #include "control/stance/from_scene.hpp"
@@ -375,6 +376,35 @@ struct Controller::Impl {
       ps.com_velocity =
           (mr * ps.com_velocity + mo * m.object_twist[static_cast<std::size_t>(held)].head<3>()) /
           (mr + mo);
+    }
+    // The replan's initial state (the preview's x̂0). From the measured state alone, every
+    // persistent tracking lag becomes the next plan's start, and the whole-body CoM task sees no
+    // error right after each replan: the lag accumulates (a ratchet). Measured per replan
+    // (measured − previous plan at t, replan_*_offset; 13 Dec, server --until-done): JVRC-1's
+    // flat walk at the paper's weights sags 1–13 mm per replan in single support and its plan
+    // height goes 0.864 → 0.55 m by 2.3 s (fall); Mistral's offsets sum to −40 mm of height over
+    // the flat walk and −89 mm over the carried stances, 0.5–3 mm per replan. So the start is the
+    // previous plan's state at t (open-loop preview, the whole-body QP closing the loop, the
+    // paper's two-level scheme), moved toward the measured state just enough to lie within
+    // config.replan of it, per component in W (preview::replan_start): the bound is what keeps a
+    // pushed robot replanned from where it is. Bounds 0 (the default) are the measured state;
+    // measured alternatives and why the default stays there: config.hpp (ReplanSettings). With no
+    // previous plan, or one of another mass (a pickup or release in between), the measured state.
+    const preview::PlanPoint prev = plan.sample(t);
+    const double m_model =
+        data_meas.mass + (held >= 0 ? scene.objects[static_cast<std::size_t>(held)].mass : 0.0);
+    if (plan.valid && std::abs(prev.mass - m_model) < 1e-6 * m_model) {
+      snapshot.replan_com_offset = ps.com - prev.com;
+      snapshot.replan_velocity_offset = ps.com_velocity - prev.com_velocity;
+      snapshot.replan_momentum_offset = ps.angular_momentum - prev.angular_momentum;
+      const ReplanSettings& c = config.replan;
+      const preview::StartBounds b{c.com_horizontal, c.com_axis, c.velocity_horizontal,
+                                   c.velocity_axis, c.angular_momentum};
+      ps = preview::replan_start(ps, prev, schedule.frame, b);
+    } else {
+      snapshot.replan_com_offset.setZero();
+      snapshot.replan_velocity_offset.setZero();
+      snapshot.replan_momentum_offset.setZero();
     }
     const preview::ReplanResult r = preview.replan(schedule, t, ps, plan);
     preview_ring.push(ms_since(t0));

@@ -107,8 +107,14 @@ struct Snapshot {
   Eigen::Vector3d com_velocity_plan = Eigen::Vector3d::Zero();  ///< (3) m/s
   double lz_dot_wholebody = 0.0;  ///< finite-difference L̇z of the whole-body model, N·m
   double lz_dot_preview = 0.0;    ///< the preview's a-posteriori L̇z at time, N·m
-  int qp_failures = 0;            ///< whole-body QP failures so far
-  int holding_object = -1;        ///< scene object index held, -1 if none
+  /// The last replan's measured state minus the previous plan's state at that time (world; zero
+  /// when it had no previous plan of the same mass): CoM (m), velocity (m/s), L (kg m²/s). What
+  /// the whole-body step tracked late or early, which a replan from the measured state adopts.
+  Eigen::Vector3d replan_com_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d replan_velocity_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d replan_momentum_offset = Eigen::Vector3d::Zero();
+  int qp_failures = 0;      ///< whole-body QP failures so far
+  int holding_object = -1;  ///< scene object index held, -1 if none
   /// Latest preview plan (refilled in place by every replan; valid while the controller lives).
   const preview::PreviewPlan* plan = nullptr;
   /// The timed stance sequence in force (valid until the next command or update), or nullptr.

@@ -20,3 +20,10 @@ target_compile_definitions(preview_tool_test PRIVATE
 add_dependencies(preview_tool_test corniche-preview)
 corniche_add_test(NAME preview_axis_goal_test SOURCES axis_goal_test.cpp LIBS corniche_preview
                   LABELS unit TIMEOUT 60)
+corniche_add_test(NAME preview_replan_start_test SOURCES replan_start_test.cpp
+                  LIBS corniche_preview LABELS unit TIMEOUT 60)
+# The policy in the loop: Mistral in Bullet, one displaced measurement at a replan.
+if(TARGET corniche_sim AND TARGET corniche_wholebody)
+  corniche_add_test(NAME preview_replan_policy_test SOURCES replan_policy_test.cpp
+                    LIBS corniche_wholebody corniche_sim LABELS closed_loop TIMEOUT 300)
+endif()

@@ -73,6 +73,12 @@ void expect_same(const cw::ControllerConfig& a, const cw::ControllerConfig& b) {
   EXPECT_EQ(m.grasp_time, n.grasp_time);
   EXPECT_EQ(m.lift_height, n.lift_height);
   EXPECT_EQ(m.max_qp_failures, n.max_qp_failures);
+  const cw::ReplanSettings &r = a.replan, &p = b.replan;
+  EXPECT_EQ(r.com_horizontal, p.com_horizontal);
+  EXPECT_EQ(r.com_axis, p.com_axis);
+  EXPECT_EQ(r.velocity_horizontal, p.velocity_horizontal);
+  EXPECT_EQ(r.velocity_axis, p.velocity_axis);
+  EXPECT_EQ(r.angular_momentum, p.angular_momentum);
 }
 
 // Field by field through the table (for configurations the table itself generated).
@@ -164,6 +170,12 @@ machine:
   grasp_time: 0.45
   lift_height: 0.12
   max_qp_failures: 7
+replan:
+  com_horizontal: 0.0125
+  com_axis: 0.0375
+  velocity_horizontal: 0.0625
+  velocity_axis: 0.0875
+  angular_momentum: 0.5625
 )";
   cw::ControllerConfig want;
   want.wbc_period_steps = 4;
@@ -213,6 +225,11 @@ machine:
   want.machine.grasp_time = 0.45;
   want.machine.lift_height = 0.12;
   want.machine.max_qp_failures = 7;
+  want.replan.com_horizontal = 0.0125;
+  want.replan.com_axis = 0.0375;
+  want.replan.velocity_horizontal = 0.0625;
+  want.replan.velocity_axis = 0.0875;
+  want.replan.angular_momentum = 0.5625;
   // the test's own values must all differ from the defaults, or the comparison proves nothing
   const cw::ControllerConfig defaults;
   for (const cw::ConfigField& f : cw::controller_config_fields())
