@@ -10,26 +10,37 @@ using namespace corniche::closed_loop::jvrc1_test;
 
 // The carry (jvrc1_carry.yaml: Mistral's course; the box 0.18 m deep with its centre at z 0.925,
 // the palms 0.05 m from its back face, the pedestal 0.2 m wide with its front face set back
-// 0.08 m: see generate_jvrc1_carry.py, which has the measurements behind each). Disabled
-// (measured 13 Dec 18:20 on a clean worktree of e8adfe5 + this scene, defaults):
-// - e8adfe5's scene (0.3 m box at z 0.825): falls at 7.0 s (the right knee pressed into the
-//   pedestal after the CoM sank in the first carried single support, the knee from 0.5 to 1.5
-//   rad); the box pitched 0.6 rad in the lift (its centre 6 cm ahead of the thumbs, the only part
-//   of JVRC-1's hand that touches it).
-// - This scene: the box stays level through the lift, the carried postures are near standing
-//   (CoM 0.885 m, knees 0.6-0.7 rad); from the first single support (6.4 s) each thumb touches
-//   the box at one point (nothing resists its turning about the line between them) and the CoM
-//   sinks 0.90 -> 0.64 m: base under 0.4 m at 10.5 s, friction violations 2.5 %.
-// - With the palm frames on the thumb's face (tests/control/model/data/jvrc1.yaml; asked of its
-//   owner in requests.md; run with JVRC1_ROBOT=that variant): 21.0 s, friction violations
-//   0.004 %, the CoM sinking in a single support on the floor of the course (base under 0.4 m);
-//   with weights.momentum_xy 0.3: 26.1 s (the box presses the pelvis); com_z 200: 14.0 s and
-//   eq18_1khz.yaml: 13.7 s (the left forearm pressed by the box).
-// - The sinking: the preview replans from the measured CoM and its velocity every 0.1 s; in a
-//   carried single support the measured CoM falls ~3 mm below the plan per replan at com_z 20,
-//   the next plan continues that velocity, and the support knee bends to its 100 N·m (the
-//   ratchet JVRC-1 flat shows with the momentum task at weight 1: L̇x taken through the vertical
-//   force in single support).
+// 0.08 m: see generate_jvrc1_carry.py, which has the measurements behind each). Disabled.
+// Measured 13 Dec 21:00-21:45 (clean worktree of 199cabf; palm frames on the thumb's face through
+// JVRC1_ROBOT; jvrc1.yaml's pins; traces CL_DEBUG=1 CL_DEBUG2=1, run_scene.hpp; the replan
+// figures with replan's pending ControllerConfig::replan in the shared tree):
+// - 199cabf's palm frames: 5.5 s (the box presses L_ELBOW_P_S, 47 N; 10.5 s on 915389a). Thumb
+//   palms: 25.1 s, CoM RMS 1.4 mm, friction 62/80469 = 0.08 %; eq18_1khz.yaml the same 25.1 s.
+// - 25.1 s, the stair: the right foot steps onto the 0.1 m stair (stance 22, knee 1.04 rad in
+//   its posture, then 1.10-1.25 in the run) and takes the weight in the release 22->23 at its
+//   knee's 100 N·m; the preview replans from the measured CoM, so the plan sinks with it (plan
+//   z 0.934 -> 0.902 m while stance 23 is at 0.947) and the knee folds in the next swing. Not
+//   the stance postures: their static torques are within 0.85 tau_max (stance 23: 85 N·m at
+//   0.96 rad), and with PostureSettings::torque_ratio 0.6-0.75 instead of 0.85 (stance 23's
+//   knee 0.84-0.87 rad) it falls at the same 25.0-25.1 s.
+// - replan's bounded start (its candidate, pending: controller `replan:` com_horizontal 0.002,
+//   com_axis 0.05, velocity_horizontal 0.02, velocity_axis 0.25, angular_momentum 2): the plan
+//   no longer sinks; 27.5 s at 200 Hz (the box hits R_ELBOW_P_S), 38.8 s with eq18_1khz.yaml
+//   (the box hits the pelvis on the slope). At 27.5 s the single support on the stair (stance
+//   25) starts with the sole's CoP on its heel edge and L_KNEE at 100 N·m (0.87 rad; its
+//   posture 0.66 rad, 54 N·m): at each stance time the plan's CoM is 1.7-2.5 cm short of the
+//   stance's in x on the flat, 4.1 and 7.6 cm on the climb (stances 23, 25). The slope's single
+//   supports fail the same way (heel CoP, knee at 100 N·m).
+// - A 0.05 / 0.07 m stair (scene variants, not committed): 38.4 / 26.2 s at the defaults, 39.8 /
+//   39.7 s with the bounded replan (the slope). JVRC-1's knee, 100 N·m for 64 kg with the box,
+//   limits the climb; Mistral's course is kept.
+// - The paper's defaults (no pins: posture 2, momentum_xy 1, posture_on_contact_limbs false,
+//   momentum_from_plan false): 6.7 s (the box presses L_ELBOW_P_S; with the bounded replan
+//   5.9 s; momentum_xy 0.3 6.3 s). The left arm is free of the posture during its reach swing
+//   (a contact target): L_SHOULDER_Y on its limit (1.56) by 1.0 s, L_ELBOW_P -0.52 -> -0.01 by
+//   2.0 s; the legs, free as contact limbs, straighten their knees to 0.01-0.10 rad by 1.5 s
+//   (the stance postures have 0.7-1.1). Posture 2 with the other pins and the bounded replan:
+//   7.8 s (R_HIP_Y_S on the pedestal).
 TEST(ClosedLoopJvrc1Carry, DISABLED_Carry) {
   SKIP_WITHOUT_JVRC();
   const auto s = jvrc1_scene("jvrc1_carry.yaml");

@@ -174,7 +174,10 @@ inline const wholebody::JointCommand& control_step(sim::World& world, wholebody:
 }
 
 /// Runs until the controller completes or fails, or `max_time` s of simulated time, with the
-/// simulator's joints in `mode`.
+/// simulator's joints in `mode`. CL_DEBUG=1 prints the stances and the state every 0.1 s;
+/// CL_DEBUG2=1 adds every 0.05 s the loaded surfaces' wrenches and CoPs and the joints above
+/// 0.6 τ_max (any robot: what found JVRC-1's carried knees at their limit), CL_JOINTS=1 every
+/// joint position.
 inline RunResult run(const model::RobotDescription& robot, const scene::Scene& scene,
                      const wholebody::ControllerConfig& config, double max_time,
                      sim::JointMode mode = sim::JointMode::PositionPd) {
@@ -203,6 +206,29 @@ inline RunResult run(const model::RobotDescription& robot, const scene::Scene& s
           s.stance_index, s.target_stance, s.com_measured.x(), s.com_measured.y(),
           s.com_measured.z(), s.com_plan.x(), s.com_plan.y(), s.com_plan.z(), world.q()(2),
           s.failure.c_str());
+    static const bool debug2 = std::getenv("CL_DEBUG2") != nullptr;
+    if (debug2 && world.steps() % 50 == 0) {
+      for (const auto& sc : world.contacts())
+        if (sc.in_contact)
+          std::printf("   %s f %.0f %.0f %.0f cop %.3f %.3f pts %d on %s\n", sc.name.c_str(),
+                      sc.wrench(0), sc.wrench(1), sc.wrench(2), sc.cop.x(), sc.cop.y(), sc.points,
+                      sc.touching.c_str());
+      std::printf("   tau");
+      for (int j = 0; j < robot.model.nj; ++j)
+        if (std::abs(world.applied_torques()(j)) > 0.6 * robot.model.tau_max(j))
+          std::printf(" %s %.0f/%.0f q %.2f", robot.model.bodies[j + 1].joint_name.c_str(),
+                      world.applied_torques()(j), robot.model.tau_max(j),
+                      world.q()(robot.model.bodies[j + 1].idx_q));
+      std::printf("\n");
+      static const bool joints = std::getenv("CL_JOINTS") != nullptr;
+      if (joints) {
+        std::printf("   q");
+        for (std::size_t k = 1; k < robot.model.bodies.size(); ++k)
+          std::printf(" %s %.2f", robot.model.bodies[k].joint_name.c_str(),
+                      world.q()(robot.model.bodies[k].idx_q));
+        std::printf("\n");
+      }
+    }
     r.min_base_height = std::min(r.min_base_height, world.q()(2));
     check_fall(world, robot, s, r);
     check_link_touches(world, robot, r);
