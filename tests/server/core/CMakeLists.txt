@@ -91,6 +91,10 @@ endif()
 # variants of tests/closed_loop/data name tests/control/model/data/jvrc1.yaml as their robot.
 if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvrc1/urdf/jvrc1.urdf")
   corniche_add_until_done(jvrc1_flat SCENE tests/closed_loop/data/jvrc1_flat.yaml DOMAIN 66)
+  # ... at the paper's task weights instead of JVRC-1's pins, with the bounded replan start
+  # (data/jvrc1_paper_weights.yaml says why)
+  corniche_add_until_done(jvrc1_flat_paper_weights SCENE tests/closed_loop/data/jvrc1_flat.yaml
+    DOMAIN 84 ARGS -DCONTROLLER=tests/server/core/data/jvrc1_paper_weights.yaml)
   # The corniche on JVRC-1 (ClosedLoopJvrc1.Corniche, jvrc1_test.cpp has its history), at the
   # defaults + jvrc1.yaml's controller section, and with the 1 kHz eq. (18) file
   corniche_add_until_done(jvrc1_corniche SCENE tests/closed_loop/data/jvrc1_corniche.yaml
