@@ -69,6 +69,7 @@ struct Solver::Workspace {
     W.resize(mx.n + 1);
     free_slots.reserve(mx.n + 1);
     pos.assign(rows_max, -1);
+    row_end.assign(mx.n_ineq + mx.n_eq, 0);
     bound_state.assign(mx.n, 0);
     ineq_state.assign(mx.n_ineq, 0);
     dropped.assign(rows_max, 0);
@@ -106,14 +107,34 @@ struct Solver::Workspace {
   // An upper factor whose columns [tri, n) are zero above the diagonal (decoupled variables,
   // such as padded contact slots): the triangular solves only run over [0, tri).
   int tri = 0;
-  // With a lower factor, m_k runs from a_k's first non-zero to the end of the block of H
-  // holding its last one (detail/blocks: L has H's block-diagonal structure).
+  // With a lower factor, m_k runs from a_k's first non-zero to the largest block end of its
+  // non-zeros (detail/blocks: L has H's block-diagonal structure): the end of the block holding
+  // the last one, or n if an earlier one lies in a leading block coupled to the border (L⁻¹
+  // carries that block's part into the border although the last non-zero's block does not).
+  // The general rows' ends are computed once per rebuild (set_supports).
   int sup_lo(int row) const { return upper() ? 0 : rows.first(row); }
   int sup_hi(int row) const {
-    const int last = rows.last(row);
-    if (upper()) return last + 1;
-    return last < 0 ? 0 : blocks.block_end(last);
+    if (row >= dims.n) return row_end[row - dims.n];
+    return upper() ? row + 1 : blocks.block_end(row);
   }
+  int support_end(int row) const {
+    const int last = rows.last(row);
+    if (last < 0) return 0;
+    if (upper()) return last + 1;
+    const int end = blocks.block_end(last);
+    // without a border the block ends grow with the column; with one, a row reaching back
+    // before its last non-zero's block may touch a coupled block
+    if (end == dims.n || blocks.border() == dims.n ||
+        rows.first(row) >= blocks.segment(blocks.segment_of(last)).begin)
+      return end;
+    return rows.max_over_columns(row, [this](int c) { return blocks.block_end(c); });
+  }
+  // Every general row's support end, for the rows and the factor of this solve: called where
+  // the working set is rebuilt, which every change of either forces.
+  void set_supports() {
+    for (int row = dims.n; row < rows.size(); ++row) row_end[row - dims.n] = support_end(row);
+  }
+  std::vector<int> row_end;  // (n_ineq + n_eq) support ends of the general rows
   // block-diagonal structure of H (Own) or one dense block (GivenLower)
   detail::Blocks blocks;
   bool proximal = false;
@@ -417,6 +438,7 @@ struct Solver::Workspace {
   // the factor is H's own or a caller's lower one, else (or if an equality turns out
   // dependent) row by row.
   void rebuild() {
+    set_supports();
     clear_working_set();
     if (settings.blocked_rebuild && !upper() && rebuild_blocked()) {
       ws_valid = true;
@@ -983,14 +1005,19 @@ RowState Solver::ineq_state(int i) const {
 RowState Solver::bound_state(int i) const {
   return static_cast<RowState>(w_->bound_state[i]);
 }
+// A state set to the one it holds changes nothing: after a solve the states are the working
+// set's rows (write_outputs), so W stays valid and the next solve keeps it (and, with H and
+// the rows unchanged, skips the rebuild: the whole-body QP reloads every state every cycle).
 void Solver::set_ineq_state(int i, RowState s) {
-  w_->ineq_state[i] = static_cast<signed char>(s);
-  w_->ws_valid = false;
+  auto& state = w_->ineq_state[i];
+  if (state != static_cast<signed char>(s)) w_->ws_valid = false;
+  state = static_cast<signed char>(s);
   w_->hand_states = true;
 }
 void Solver::set_bound_state(int i, RowState s) {
-  w_->bound_state[i] = static_cast<signed char>(s);
-  w_->ws_valid = false;
+  auto& state = w_->bound_state[i];
+  if (state != static_cast<signed char>(s)) w_->ws_valid = false;
+  state = static_cast<signed char>(s);
   w_->hand_states = true;
 }
 int Solver::active_count() const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 #include "control/qp/solver.hpp"
@@ -53,6 +54,15 @@ class RowTable {
     const int g = r - n_;
     for (int k = start_[g]; k < stop_[g]; ++k) s += val_[k] * x[col_[k]];
     return s;
+  }
+  /// The largest f(c) over the non-zero columns c of a_r (-1 if the row is zero).
+  template <class F>
+  int max_over_columns(int r, F f) const {
+    if (r < n_) return f(r);
+    int m = -1;
+    const int g = r - n_;
+    for (int k = start_[g]; k < stop_[g]; ++k) m = std::max(m, f(col_[k]));
+    return m;
   }
   /// y += alpha a_r (y of size ≥ n).
   void axpy(int r, double alpha, double* y) const {

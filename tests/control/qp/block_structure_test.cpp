@@ -247,18 +247,7 @@ TEST(Blocks, BorderedFactorAndSolvesMatchTheDenseCholesky) {
 // first half of them coupled to the trailing dense acceleration block, the rest not.
 void arrowhead_shape(Problem& p, int nacc, std::mt19937& rng) {
   const int n = static_cast<int>(p.H.rows()), nf = n - nacc;
-  std::normal_distribution<double> nd;
-  p.H.setZero();
-  for (int c = 0; c + 3 <= nf; c += 3) p.H.block(c, c, 3, 3) = testing::random_spd(3, 10, rng);
-  for (int c = nf - nf % 3; c < nf; ++c) p.H(c, c) = 0.5;
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nacc, nf);
-  for (int j = 0; j < nf / 2; ++j)
-    for (int i = 0; i < nacc; ++i) C(i, j) = 0.3 * nd(rng);
-  p.H.block(nf, 0, nacc, nf) = C;
-  p.H.block(0, nf, nf, nacc) = C.transpose();
-  const Eigen::MatrixXd B = p.H.topLeftCorner(nf, nf);
-  p.H.bottomRightCorner(nacc, nacc) =
-      testing::random_spd(nacc, 1e2, rng) + C * B.llt().solve(C.transpose());
+  p.H = testing::random_arrowhead_spd(n, nacc, nf / 2, rng);
   // contact-like rows on the accelerations only, force rows on one force point
   std::uniform_int_distribution<int> point(0, nf / 3 - 1);
   for (int i = 0; i < p.A.rows(); ++i) {
@@ -299,6 +288,54 @@ TEST(Solver, ArrowheadHessiansMatchTheirConstructedOptimumWithAndWithoutTheBorde
       EXPECT_EQ(again.iterations, 0);
     }
   }
+}
+
+// Rows across two force blocks, one coupled to the dense border and one not, the uncoupled one
+// last (a force row the whole-body QP does not build, but any caller may): L⁻¹a carries the
+// coupled block's part into the border, so the row's support ends at n, not at the end of the
+// block holding its last non-zero. Every other inequality row and one equality row are of this
+// kind; the rest as arrowhead_shape.
+void straddling_rows(Problem& p, int nacc, std::mt19937& rng) {
+  arrowhead_shape(p, nacc, rng);
+  const int n = static_cast<int>(p.H.rows()), nf = n - nacc, points = nf / 3;
+  std::normal_distribution<double> nd;
+  std::uniform_int_distribution<int> coupled(0, points / 2 - 1), free(points / 2, points - 1);
+  auto straddle = [&](Eigen::MatrixXd& M, int i) {
+    M.row(i).setZero();
+    const int a = 3 * coupled(rng), b = 3 * free(rng);
+    for (int k = 0; k < 3; ++k) M(i, a + k) = nd(rng), M(i, b + k) = nd(rng);
+  };
+  for (int i = 0; i < p.A.rows(); i += 2) straddle(p.A, i);
+  if (p.A_eq.rows() > 1) straddle(p.A_eq, 1);
+}
+
+TEST(Solver, RowsStraddlingACoupledAndAnUncoupledForceBlockReachTheirOptimum) {
+  // n = 30: 6 force points (3 x 3 blocks, the first 3 coupled to the 12 accelerations)
+  std::mt19937 rng(77);
+  const Dimensions d{30, 4, 16};
+  const int nacc = 12;
+  Solver bordered(d), dense(d);
+  int straddling_active = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    testing::KnownQp k = testing::random_known_qp(
+        d, 1e2, 0.6, rng, [&](Problem& p) { straddling_rows(p, nacc, rng); });
+    k.problem.dense_tail = nacc;
+    const Result r = bordered.solve(k.problem);
+    ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << ": " << r.message;
+    const double scale = 1.0 + k.x.lpNorm<Eigen::Infinity>();
+    EXPECT_LT((bordered.x() - k.x).lpNorm<Eigen::Infinity>() / scale, 1e-8) << "trial " << trial;
+    EXPECT_LE(kkt_residuals(k.problem, bordered.x(), bordered.y_eq(), bordered.y_ineq(),
+                            bordered.y_bounds())
+                  .max(),
+              1e-9)
+        << "trial " << trial;
+    // the same problem as one dense block (no structure used): the same point
+    k.problem.dense_tail = 0;
+    ASSERT_EQ(dense.solve(k.problem).status, Status::Optimal);
+    EXPECT_LT((bordered.x() - dense.x()).lpNorm<Eigen::Infinity>() / scale, 1e-9);
+    for (int i = 0; i < d.n_ineq; i += 2) straddling_active += k.y_ineq[i] != 0.0;
+  }
+  EXPECT_GT(straddling_active, 10);  // the rows in question are in the working sets
 }
 
 TEST(Solver, BlockDiagonalHessianWithANegativeOrZeroBlock) {

@@ -88,5 +88,59 @@ TEST(IpoptCrossCheck, BenchmarkFamiliesHaveTheSameOptimum) {
   }
 }
 
+// An arrowhead H (Problem::dense_tail: the bordered factor) with rows straddling a force block
+// coupled to the border and an uncoupled one after it, the uncoupled one holding the row's
+// last non-zero: L⁻¹a reaches the border through the coupled block. Problems not built around
+// their optimum, against IPOPT.
+TEST(IpoptCrossCheck, RowsStraddlingACoupledAndAnUncoupledBlockAgree) {
+  std::mt19937 rng(99);
+  reference::IpoptQp ipopt(1e-10);
+  const Dimensions d{30, 4, 16};
+  const int nacc = 12, nf = d.n - nacc, points = nf / 3;
+  std::normal_distribution<double> N;
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  std::uniform_int_distribution<int> coupled(0, points / 2 - 1), free(points / 2, points - 1);
+  Solver s(d);
+  int straddling_active = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    Problem p(d);
+    p.H = testing::random_arrowhead_spd(d.n, nacc, nf / 2, rng);
+    p.dense_tail = nacc;
+    p.g = Eigen::VectorXd::NullaryExpr(d.n, [&] { return 5 * N(rng); });
+    const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(d.n, [&] { return N(rng); });
+    p.A.setZero();
+    p.A_eq.setZero();
+    for (int i = 0; i < d.n_ineq; ++i) {
+      const int a = 3 * coupled(rng), b = 3 * free(rng);
+      for (int k = 0; k < 3; ++k) p.A(i, a + k) = N(rng), p.A(i, b + k) = N(rng);
+    }
+    p.A_eq.row(0).tail(nacc) = Eigen::RowVectorXd::NullaryExpr(nacc, [&] { return N(rng); });
+    for (int k = 0; k < 3; ++k) p.A_eq(1, k) = N(rng), p.A_eq(1, nf - 3 + k) = N(rng);
+    p.A_eq.bottomRows(2) = Eigen::MatrixXd::NullaryExpr(2, d.n, [&] { return N(rng); });
+    p.b_eq = p.A_eq * x0;
+    const Eigen::VectorXd ax = p.A * x0;
+    for (int i = 0; i < d.n_ineq; ++i) {  // tight: most rows end up active
+      p.l[i] = ax[i] - 0.05 * U(rng);
+      p.u[i] = ax[i] + 0.05 * U(rng);
+    }
+    for (int i = 0; i < d.n; ++i) {
+      if (U(rng) < 0.5) p.lb[i] = x0[i] - U(rng);
+      if (U(rng) < 0.5) p.ub[i] = x0[i] + U(rng);
+    }
+    const Result r = s.solve(p);
+    ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << ": " << r.message;
+    EXPECT_LE(kkt_residuals(p, s.x(), s.y_eq(), s.y_ineq(), s.y_bounds()).max(), 1e-9);
+    const reference::IpoptResult ref = ipopt.solve(p);
+    ASSERT_TRUE(ref.optimal) << "IPOPT status " << ref.status;
+    EXPECT_NEAR(r.objective, ref.objective, 1e-7 * (1.0 + std::abs(ref.objective)))
+        << "trial " << trial;
+    EXPECT_LT((s.x() - ref.x).lpNorm<Eigen::Infinity>() / (1.0 + ref.x.lpNorm<Eigen::Infinity>()),
+              1e-5)
+        << "trial " << trial;
+    for (int i = 0; i < d.n_ineq; ++i) straddling_active += s.ineq_state(i) != RowState::Inactive;
+  }
+  EXPECT_GT(straddling_active, 12);
+}
+
 }  // namespace
 }  // namespace corniche::qp

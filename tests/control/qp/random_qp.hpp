@@ -28,6 +28,26 @@ inline Eigen::MatrixXd random_spd(int n, double cond, std::mt19937& rng) {
   return 0.5 * (H + H.transpose());
 }
 
+/// Arrowhead SPD (n x n, the whole-body QP's reduced shape): 3 x 3 SPD blocks on the first
+/// nf = n − nacc indices (a 1 x 1 diagonal for the remainder), the first `coupled` of them
+/// coupled to a dense trailing block of nacc, which is SPD plus the coupling's Schur term (so
+/// the whole is SPD).
+inline Eigen::MatrixXd random_arrowhead_spd(int n, int nacc, int coupled, std::mt19937& rng) {
+  const int nf = n - nacc;
+  std::normal_distribution<double> nd;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (int c = 0; c + 3 <= nf; c += 3) H.block(c, c, 3, 3) = random_spd(3, 10, rng);
+  for (int c = nf - nf % 3; c < nf; ++c) H(c, c) = 0.5;
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nacc, nf);
+  for (int j = 0; j < coupled; ++j)
+    for (int i = 0; i < nacc; ++i) C(i, j) = 0.3 * nd(rng);
+  H.block(nf, 0, nacc, nf) = C;
+  H.block(0, nf, nf, nacc) = C.transpose();
+  const Eigen::MatrixXd B = H.topLeftCorner(nf, nf);
+  H.bottomRightCorner(nacc, nacc) = random_spd(nacc, 1e2, rng) + C * B.llt().solve(C.transpose());
+  return H;
+}
+
 /// A QP with a unique known optimum: about `active_fraction` of the rows and bounds active
 /// (never more than n - n_eq active), strictly complementary multipliers.
 /// `shape`, if given, may change H, A and A_eq (e.g. a block-diagonal H, sparse rows) before the

@@ -349,6 +349,37 @@ TEST(Solver, HandSetWorkingSetIsUsed) {
   EXPECT_EQ(s.active_count(), 2);
 }
 
+TEST(Solver, HandSetStatesAfterASolveAgreeWithAColdSolve) {
+  // a caller reloading every state each cycle (the whole-body QP's force elimination): states
+  // equal to the solver's own keep its working set, changed ones are rebuilt from; both must
+  // give the cold solve's optimum of the next, nearby problem
+  std::mt19937 rng(31);
+  const Dimensions d{40, 8, 50};
+  testing::KnownQp k = testing::random_known_qp(d, 1e2, 0.5, rng);
+  Problem& p = k.problem;
+  Solver s(d);
+  ASSERT_EQ(s.solve(p).status, Status::Optimal);
+  for (int step = 0; step < 4; ++step) {
+    for (int i = 0; i < d.n_ineq; ++i) s.set_ineq_state(i, s.ineq_state(i));
+    for (int i = 0; i < d.n; ++i) s.set_bound_state(i, s.bound_state(i));
+    if (step % 2 == 1) {  // one state changed by hand: a wrong guess to be corrected
+      for (int i = 0; i < d.n; ++i)
+        if (s.bound_state(i) == RowState::Inactive && std::isfinite(p.ub[i])) {
+          s.set_bound_state(i, RowState::Upper);
+          break;
+        }
+    }
+    p.g += 1e-3 * Eigen::VectorXd::LinSpaced(d.n, -1.0, 1.0);
+    const Result warm = s.solve(p, UpdateVectors);
+    ASSERT_EQ(warm.status, Status::Optimal) << "step " << step;
+    Solver cold(d);
+    ASSERT_EQ(cold.solve(p).status, Status::Optimal);
+    EXPECT_LT((s.x() - cold.x()).lpNorm<Eigen::Infinity>(), 1e-9) << "step " << step;
+    EXPECT_LE(kkt_residuals(p, s.x(), s.y_eq(), s.y_ineq(), s.y_bounds()).max(), 1e-9);
+    for (int i = 0; i < d.n; ++i) EXPECT_EQ(s.bound_state(i), cold.bound_state(i)) << i;
+  }
+}
+
 TEST(Solver, SemidefiniteLinearProgramReachesAVertex) {
   // min -x0 - 2x1 s.t. x0 + x1 ≤ 4, x0 + 3x1 ≤ 6, x ≥ 0: optimum (3, 1), objective -5
   Problem p({2, 0, 2});
