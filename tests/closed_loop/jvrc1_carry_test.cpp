@@ -31,6 +31,14 @@ using namespace corniche::closed_loop::jvrc1_test;
 //   posture 0.66 rad, 54 N·m): at each stance time the plan's CoM is 1.7-2.5 cm short of the
 //   stance's in x on the flat, 4.1 and 7.6 cm on the climb (stances 23, 25). The slope's single
 //   supports fail the same way (heel CoP, knee at 100 N·m).
+// - It COMPLETES with that bounded start and the preview's reference window at 1 s
+//   (ScheduleOptions::reference_window, 3 s; not a config field yet: asked of replan): gtest
+//   45.80 s, CoM RMS 17.9 mm, friction 16/150565; server (--robot the thumb variant,
+//   --controller the replan block) 45.801 s, 17.9 mm, 0.009 %, and with eq18_1khz.yaml 18.4 mm,
+//   0.005 %. Window 1.5 s: 38.4 s; window 1 s with the measured start: 10.1 s (R_HIP_Y_S on the
+//   pedestal). The 3 s window averages the arc speed over ±1.5 s, so where the carried steps
+//   onto the stair speed up the reference runs behind the stance CoMs (replan). Window 1 s is
+//   no global default: Mistral's corniche falls at 8.1 s with it (carry, JVRC-1 flat complete).
 // - A 0.05 / 0.07 m stair (scene variants, not committed): 38.4 / 26.2 s at the defaults, 39.8 /
 //   39.7 s with the bounded replan (the slope). JVRC-1's knee, 100 N·m for 64 kg with the box,
 //   limits the climb; Mistral's course is kept.
