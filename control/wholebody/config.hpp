@@ -128,14 +128,14 @@ struct DamperSettings {
 
 /// Timing of the stance state machine.
 struct MachineSettings {
-  double contact_timeout = 1.0;    ///< s after the planned contact time before a move fails
-  double settle_time = 0.5;        ///< s held after the last stance before reporting completed
-  double unload_force = 20.0;      ///< N: a released contact counts as unloaded below this
-  double approach_speed = 0.05;    ///< m/s: downward approach after the swing until contact
-  double contact_force = 20.0;     ///< N: measured normal force above which a contact is made
-  double fall_height = 0.4;        ///< m: the base below this (over the ground) is a fall
-  double grasp_force = 45.0;  ///< N: normal force each hand presses on a held object (30 let the
-                              ///< 2 kg box slip down the palms on the slope and landing)
+  double contact_timeout = 1.0;  ///< s after the planned contact time before a move fails
+  double settle_time = 0.5;      ///< s held after the last stance before reporting completed
+  double unload_force = 20.0;    ///< N: a released contact counts as unloaded below this
+  double approach_speed = 0.05;  ///< m/s: downward approach after the swing until contact
+  double contact_force = 20.0;   ///< N: measured normal force above which a contact is made
+  double fall_height = 0.4;      ///< m: the base below this (over the ground) is a fall
+  double grasp_force = 45.0;     ///< N: normal force each hand presses on a held object (30 let the
+                                 ///< 2 kg box slip down the palms on the slope and landing)
   double pickup_reach_time = 1.5;  ///< s to reach the pre-grasp posture
   double grasp_time = 0.5;         ///< s to close the hands
   double lift_height = 0.1;        ///< m to lift the object above its support
@@ -174,6 +174,13 @@ struct ReplanSettings {
   double velocity_horizontal = 0.0;  ///< m/s, CoM velocity along w1, w2
   double velocity_axis = 0.0;        ///< m/s, CoM velocity along w3
   double angular_momentum = 0.0;     ///< kg m²/s, centroidal angular momentum (3-vector norm)
+  /// s, the sliding window of the CoM reference's speed (preview::ScheduleOptions's
+  /// reference_window; 0 = one constant speed first -> last stance). Default 3 s, the preview
+  /// window; with 1 s the Mistral corniche falls at 8.1 s. JVRC-1's carry needs 1 s with the
+  /// bounds above (27.5 s at 3 s, 38.4 s at 1.5 s; 45.8 s completed at 1 s): its carried
+  /// steps onto the stair speed up after slower ones, and a 3 s average runs 4-7.6 cm behind
+  /// the stance CoMs there (jvrc-carry, 13 Dec).
+  double reference_window = 3.0;
 };
 
 /// How the controller runs in the loop.

@@ -63,7 +63,8 @@ const ConfigGroup kGroups[] = {
     {"machine", "Timing and thresholds of the stance / pickup state machine."},
     {"replan",
      "Where each preview replan starts: the previous plan's state at that time, within these "
-     "offsets of the measured state (0 = measured, large = the previous plan)."},
+     "offsets of the measured state (0 = measured, large = the previous plan); and the speed "
+     "window of the CoM reference the plans track."},
 };
 
 const ConfigField kFields[] = {
@@ -161,6 +162,8 @@ const ConfigField kFields[] = {
                    "m/s: largest offset along w3 of the start CoM velocity"),
     CORNICHE_FIELD(replan, angular_momentum, kNonNegative,
                    "kg m^2/s: largest offset of the start angular momentum"),
+    CORNICHE_FIELD(replan, reference_window, kNonNegative,
+                   "s: sliding window of the CoM reference's speed (0 = one constant speed)"),
 };
 
 #undef CORNICHE_TOP

@@ -329,6 +329,7 @@ struct Controller::Impl {
     // a reference cutting across them pulled the CoM off the support foot.
     preview::ScheduleOptions sopt;
     if (!pickups.empty()) sopt.path_tolerance = 0.0;
+    sopt.reference_window = config.replan.reference_window;
     schedule = preview::make_schedule(seq, model.total_mass, scene.gravity, pickups, sopt);
     for (const Release& r : releases)
       schedule.mass_changes.push_back({seq.times[r.stance], -r.mass, r.position});

@@ -79,6 +79,7 @@ void expect_same(const cw::ControllerConfig& a, const cw::ControllerConfig& b) {
   EXPECT_EQ(r.velocity_horizontal, p.velocity_horizontal);
   EXPECT_EQ(r.velocity_axis, p.velocity_axis);
   EXPECT_EQ(r.angular_momentum, p.angular_momentum);
+  EXPECT_EQ(r.reference_window, p.reference_window);
 }
 
 // Field by field through the table (for configurations the table itself generated).
@@ -176,6 +177,7 @@ replan:
   velocity_horizontal: 0.0625
   velocity_axis: 0.0875
   angular_momentum: 0.5625
+  reference_window: 1.25
 )";
   cw::ControllerConfig want;
   want.wbc_period_steps = 4;
@@ -230,6 +232,7 @@ replan:
   want.replan.velocity_horizontal = 0.0625;
   want.replan.velocity_axis = 0.0875;
   want.replan.angular_momentum = 0.5625;
+  want.replan.reference_window = 1.25;
   // the test's own values must all differ from the defaults, or the comparison proves nothing
   const cw::ControllerConfig defaults;
   for (const cw::ConfigField& f : cw::controller_config_fields())
