@@ -8,13 +8,17 @@ using namespace corniche::closed_loop::jvrc1_test;
 
 // The carry (jvrc1_carry.yaml: Mistral's course; the box 0.18 m deep with its centre at z 0.925,
 // the palms 0.05 m from its back face, the pedestal 0.2 m wide with its front face set back
-// 0.08 m: see generate_jvrc1_carry.py, which has the measurements behind each). Disabled.
-// To enable it (and server_core_until_done_jvrc1_carry): a controller field for the preview's
-// reference window (below), then in jvrc1.yaml's controller: section (or a file for this scene)
-//   replan: {com_horizontal: 0.002, com_axis: 0.05, velocity_horizontal: 0.02,
-//            velocity_axis: 0.25, angular_momentum: 2.0, reference_window: 1.0}
-// once JVRC-1 flat and corniche are re-measured with it. JVRC1_ROBOT / JVRC1_CONTROLLER /
-// JVRC1_SCENE run variants (jvrc1_common.hpp).
+// 0.08 m: see generate_jvrc1_carry.py, which has the measurements behind each), with the
+// scene's controller file data/jvrc1_carry_controller.yaml over jvrc1_config(): replan's
+// bounded start and a 1 s reference window (ReplanSettings::reference_window, 7bb72a0).
+// Server (corniche-server --robot tests/control/model/data/jvrc1.yaml
+// --scene tests/closed_loop/data/jvrc1_carry.yaml --controller
+// tests/closed_loop/data/jvrc1_carry_controller.yaml): 45.801 s, CoM RMS 17.9 mm, friction
+// 0.009 %; with eq18_1khz's two keys too (data/jvrc1_carry_eq18.yaml) 18.4 mm, 0.005 %. The CoM
+// RMS is close to the 2 cm: with the bounded start the plan no longer re-anchors on the
+// robot every 0.1 s, and the robot climbs the stair 3-5 cm under the plan (replan, config.hpp).
+// JVRC1_ROBOT / JVRC1_CONTROLLER / JVRC1_SCENE run variants (jvrc1_common.hpp;
+// JVRC1_CONTROLLER applies before the scene's file).
 // Measured 13 Dec 21:00-22:05 (clean worktrees of 199cabf, then of 4ff7ed4: the palm frames on
 // the thumb's face since e29f3ea, ControllerConfig::replan since 1d7a95d; jvrc1.yaml's pins;
 // traces CL_DEBUG=1 CL_DEBUG2=1, run_scene.hpp):
@@ -36,9 +40,9 @@ using namespace corniche::closed_loop::jvrc1_test;
 //   stance's in x on the flat, 4.1 and 7.6 cm on the climb (stances 23, 25). The slope's single
 //   supports fail the same way (heel CoP, knee at 100 N·m).
 // - It COMPLETES with that bounded start and the preview's reference window at 1 s
-//   (preview::ScheduleOptions::reference_window, 3 s; no config field yet: set by a local edit
-//   of schedule.cpp for the measurement): gtest 45.80 s, CoM RMS 17.9 mm, friction 16/150565
-//   (eq18_1khz 18.4 mm, 24/150535); server (--controller the replan block) 45.801 s, 17.9 mm,
+//   (preview::ScheduleOptions::reference_window, 3 s; measured with a local edit of
+//   schedule.cpp, then with the config field of 7bb72a0, same figures): gtest 45.80 s, CoM RMS
+//   17.9 mm, friction 16/150565 (eq18_1khz 18.4 mm, 24/150535); server 45.801 s, 17.9 mm,
 //   0.009 %, and with eq18_1khz.yaml 18.4 mm, 0.005 %; the same on 199cabf + the thumb palms.
 //   Window 1.5 s: 38.4 s; window 1 s with the measured start: 10.1 s (R_HIP_Y_S on the pedestal).
 //   The 3 s window averages the arc speed over ±1.5 s, so where the carried steps onto the stair
@@ -54,7 +58,9 @@ using namespace corniche::closed_loop::jvrc1_test;
 //   L_ELBOW_P -0.52 -> -0.01 by 2.0 s; the legs, free as contact limbs, straighten their knees to
 //   0.01-0.10 rad by 1.5 s (the stance postures have 0.7-1.1). Posture 2 with the other pins and
 //   the bounded replan: 7.8 s (R_HIP_Y_S on the pedestal).
-TEST(ClosedLoopJvrc1Carry, DISABLED_Carry) {
+TEST(ClosedLoopJvrc1Carry, Carry) {
   SKIP_WITHOUT_JVRC();
-  expect_accepted(run_scene(jvrc1_scene("jvrc1_carry.yaml"), 120.0));
+  const cw::ControllerConfig config = cw::load_controller_config(
+      CORNICHE_SOURCE_DIR "/tests/closed_loop/data/jvrc1_carry_controller.yaml", jvrc1_config());
+  expect_accepted(run_scene(jvrc1_scene("jvrc1_carry.yaml"), 120.0, config));
 }

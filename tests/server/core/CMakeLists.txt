@@ -101,8 +101,10 @@ if(TARGET corniche-server AND EXISTS "${PROJECT_SOURCE_DIR}/../shared/robots/jvr
     DOMAIN 67 TIMEOUT 600)
   corniche_add_until_done(jvrc1_corniche_eq18 SCENE tests/closed_loop/data/jvrc1_corniche.yaml
     DOMAIN 69 TIMEOUT 600 ARGS -DCONTROLLER=assets/controller/eq18_1khz.yaml)
-  # Disabled with ClosedLoopJvrc1Carry.DISABLED_Carry (tests/closed_loop/jvrc1_carry_test.cpp
-  # says why): JVRC-1 falls at 10.5 s, its CoM sinking in the carried side steps.
+  # The carry on JVRC-1 (ClosedLoopJvrc1Carry.Carry, jvrc1_carry_test.cpp has its history), with
+  # the scene's controller file (bounded replan start, 1 s reference window), and at eq. (18) 1 kHz
   corniche_add_until_done(jvrc1_carry SCENE tests/closed_loop/data/jvrc1_carry.yaml
-    DOMAIN 68 TIMEOUT 600 DISABLED)
+    DOMAIN 68 TIMEOUT 600 ARGS -DCONTROLLER=tests/closed_loop/data/jvrc1_carry_controller.yaml)
+  corniche_add_until_done(jvrc1_carry_eq18 SCENE tests/closed_loop/data/jvrc1_carry.yaml
+    DOMAIN 85 TIMEOUT 600 ARGS -DCONTROLLER=tests/closed_loop/data/jvrc1_carry_eq18.yaml)
 endif()
